@@ -17,6 +17,8 @@ libdetunecore_la_SOURCES = \
 	kernels.c \
 	lerch.h \
 	lerch.c \
+	upwash.h \
+	upwash.c \
 	aero.h \
 	aero.c \
 	provider.h \

@@ -26,6 +26,7 @@
 #include "kernels.h"
 #include "lerch.h"
 #include "plate.h"
+#include "upwash.h"
 
 #include <gsl/gsl_errno.h>
 #include <lapacke.h>
@@ -40,6 +41,7 @@ typedef struct {
     double dc, sx, Y, sigma;
     double complex *Q;      /* inner(r) x nodes(s): regular part */
     double complex *A;      /* nodes(r) x nodes(s): Mach-line part, or NULL */
+    double complex *C;      /* nodes(s): LE upwash C_n = sum_j C[j] dp_j (blades below), or NULL */
 } image_op;
 
 typedef struct {
@@ -52,12 +54,14 @@ typedef struct {
     int nu;                 /* Chebyshev points in chord separation u */
     double u[MAXU], ubary[MAXU];
     double complex *coef[2];   /* [nu][nterms] expansion coefficients in 1/nu */
+    double hmax;            /* panel length for integrals of the far kernel along the chord */
 } pair_op;
 
 typedef struct {
     dt_chord_grid g;        /* collocation grid */
     dt_chord_grid ig;       /* inner grid of the regular-part quadrature */
     double complex *W;      /* g.n x ig.n product-integration weights of K0 */
+    double complex *k0;     /* K0(x_i) at the collocation nodes: carries the LE upwash */
     double complex *fiso[2];
 } blade_op;
 
@@ -97,6 +101,7 @@ static void kstate_free(kstate *s)
         dt_grid_free(&b->g);
         dt_grid_free(&b->ig);
         free(b->W);
+        free(b->k0);
         free(b->fiso[0]);
         free(b->fiso[1]);
         for (int q = 0; q < s->K; q++) {
@@ -104,6 +109,7 @@ static void kstate_free(kstate *s)
             for (int i = 0; i < p->nnear; i++) {
                 free(p->near[i].Q);
                 free(p->near[i].A);
+                free(p->near[i].C);
             }
             free(p->near);
             free(p->coef[0]);
@@ -203,40 +209,88 @@ static int order_at(int order, double k)
 
 /* ---- quadrature helpers -------------------------------------------------- */
 
-/* Add to row[] (length g->n) the weights of int_lo^hi f(t) dp(t) dt for a grid
- * function dp, with f supplied at the quadrature points by kernel(). */
 typedef double complex (*kernel_fn)(const void *ctx, double t);
 
-static void add_integral_row(const dt_chord_grid *g, double lo, double hi, kernel_fn f,
-                             const void *ctx, double complex scale, double complex *row)
+/* A quadrature point of int_lo^hi f(t) dp(t) dt on a chord grid: a grid node
+ * (node >= 0, when a whole piece lies inside) or a point of a partial piece
+ * where dp is interpolated (node < 0). */
+typedef struct { double t, w; int node; } qpoint;
+
+/* The quadrature points of [lo, hi] on grid g (at most g->n; returns the count). */
+static int quad_points(const dt_chord_grid *g, double lo, double hi, qpoint *q)
 {
     if (lo < 0.0) lo = 0.0;
     if (hi > 1.0) hi = 1.0;
     if (!(hi > lo))
-        return;
-    int p0 = dt_grid_piece(g, lo), p1 = dt_grid_piece(g, hi);
-    double wt[DT_GRID_MAXORDER];
+        return 0;
+    int n = 0, p0 = dt_grid_piece(g, lo), p1 = dt_grid_piece(g, hi);
     for (int p = p0; p <= p1; p++) {
         double a = g->brk[p], b = g->brk[p + 1];
         double s = a > lo ? a : lo, e = b < hi ? b : hi;
         if (!(e > s))
             continue;
-        if (s == a && e == b) {             /* a whole piece: the nodes are the rule */
-            for (int j = 0; j < g->order; j++) {
-                int i = p * g->order + j;
-                row[i] += scale * g->w[i] * f(ctx, g->x[i]);
-            }
-            continue;
-        }
+        int whole = s == a && e == b;   /* a whole piece: the nodes are the rule */
         double h = 0.5 * (e - s);
-        for (int q = 0; q < g->order; q++) {
-            double t = s + h * (1.0 + g->ref[q]);
-            double complex fw = scale * h * g->refw[q] * f(ctx, t);
-            int first = dt_grid_interp(g, t, wt);
-            for (int j = 0; j < g->order; j++)
-                row[first + j] += fw * wt[j];
+        for (int j = 0; j < g->order; j++) {
+            int i = p * g->order + j;
+            q[n++] = whole ? (qpoint){ g->x[i], g->w[i], i }
+                           : (qpoint){ s + h * (1.0 + g->ref[j]), h * g->refw[j], -1 };
         }
     }
+    return n;
+}
+
+/* Add to row[] (length g->n) the weights of sum_i q_i.w f_i dp(q_i.t). */
+static void add_values_row(const dt_chord_grid *g, const qpoint *q, int n,
+                           const double complex *f, double complex scale, double complex *row)
+{
+    double wt[DT_GRID_MAXORDER];
+    for (int i = 0; i < n; i++) {
+        double complex fw = scale * q[i].w * f[i];
+        if (q[i].node >= 0) {
+            row[q[i].node] += fw;
+            continue;
+        }
+        int first = dt_grid_interp(g, q[i].t, wt);
+        for (int j = 0; j < g->order; j++)
+            row[first + j] += fw * wt[j];
+    }
+}
+
+/* Add to row[] (length g->n) the weights of int_lo^hi f(t) dp(t) dt for a grid
+ * function dp, with f supplied at the quadrature points by kernel(). */
+static void add_integral_row(const dt_chord_grid *g, double lo, double hi, kernel_fn f,
+                             const void *ctx, double complex scale, double complex *row)
+{
+    qpoint q[DT_GRID_MAXPIECES * DT_GRID_MAXORDER];
+    double complex v[DT_GRID_MAXPIECES * DT_GRID_MAXORDER];
+    int n = quad_points(g, lo, hi, q);
+    for (int i = 0; i < n; i++)
+        v[i] = f(ctx, q[i].t);
+    add_values_row(g, q, n, v, scale, row);
+}
+
+/* int_t0^t1 e^{-ikt} f(t) dt by 10-point Gauss on panels no longer than hmax
+ * (f smooth: the regular kernel, or the far-field lattice sum). */
+static double complex chord_integral(kernel_fn f, const void *ctx, double k, double t0,
+                                     double t1, double hmax)
+{
+    static const double x5[5] = { 0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
+                                  0.8650633666889845, 0.9739065285171717 };
+    static const double w5[5] = { 0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
+                                  0.1494513499404319, 0.0666713443086881 };
+    int np = (int)ceil(fabs(t1 - t0) / hmax);
+    double complex acc = 0;
+    for (int p = 0; p < np; p++) {
+        double a = t0 + (t1 - t0) * p / np, b = t0 + (t1 - t0) * (p + 1) / np;
+        double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+        for (int i = 0; i < 5; i++)
+            for (int sg = -1; sg <= 1; sg += 2) {
+                double t = mid + sg * x5[i] * half;
+                acc += w5[i] * half * cexp(-I * k * t) * f(ctx, t);
+            }
+    }
+    return acc;
 }
 
 static void add_point_row(const dt_chord_grid *g, double y, double complex scale,
@@ -340,6 +394,46 @@ static int build_w(kstate *s, int r)
     return 0;
 }
 
+/* The LE upwash row of an image below the target (dc < 0): the weights of
+ * C_n = int_0^{-sigma} c(x') dp(x') dx' (upwash.h), with
+ *   c(x') = e^{ikx'} [ e^{ik sigma} c_cone + int_{x'}^{-sigma} e^{-ikt} R_Y(-sx - t) dt ].
+ * The integral runs in rho = sqrt(s^2 - Y^2), s = -sx - t, because near the
+ * Mach line the kernel's oscillations crowd together in s but not in rho. */
+typedef struct { const dt_kg *kg; double Y, sx; } uctx;
+
+static double complex f_upwash_rho(const void *ctx, double rho)
+{
+    const uctx *u = ctx;
+    double sv = sqrt(rho * rho + u->Y * u->Y);
+    return cexp(I * u->kg->k * (u->sx + sv)) * dt_kernel_r(u->kg, u->Y, sv) * rho / sv;
+}
+
+static int build_upwash_row(kstate *s, int q, image_op *im)
+{
+    const dt_chord_grid *g = &s->bl[q].g;
+    const dt_kg *kg = &s->kg;
+    qpoint qp[DT_GRID_MAXPIECES * DT_GRID_MAXORDER];
+    double complex v[DT_GRID_MAXPIECES * DT_GRID_MAXORDER];
+    im->C = calloc((size_t)g->n, sizeof *im->C);
+    if (!im->C)
+        return -1;
+    double hmax = 2.5 / (kg->mu + kg->delta + kg->k);
+    if (hmax > 0.25) hmax = 0.25;
+    uctx u = { kg, im->Y, im->sx };
+    double complex edge = cexp(I * kg->k * im->sigma) * dt_upwash_cone(kg, im->Y);
+    int n = quad_points(g, 0.0, -im->sigma, qp);
+    double complex J = 0;
+    double rprev = 0.0;
+    for (int i = n - 1; i >= 0; i--) {       /* from the Mach line towards the LE */
+        double sv = -im->sx - qp[i].t, rho = sqrt((sv - im->Y) * (sv + im->Y));
+        J += chord_integral(f_upwash_rho, &u, 0.0, rprev, rho, hmax);
+        rprev = rho;
+        v[i] = cexp(I * kg->k * qp[i].t) * (edge + J);
+    }
+    add_values_row(g, qp, n, v, 1.0, im->C);
+    return 0;
+}
+
 static int build_image_ops(kstate *s, int r, int q)
 {
     pair_op *p = &s->pr[r][q];
@@ -364,11 +458,12 @@ static int build_image_ops(kstate *s, int r, int q)
                 double x = bt->g.x[k];
                 double complex *row = im->A + (size_t)k * ns;
                 add_point_row(&bs->g, x - im->sigma, e, row);
-                add_point_row(&bs->g, -im->sigma, -e * dt_kernel_k0(&s->kg, x), row);
                 kctx c = { &s->kg, im->Y, x - im->sigma };
                 add_integral_row(&bs->g, -im->sigma, x - im->sigma, f_b, &c, e, row);
             }
         }
+        if (im->dc < 0.0 && build_upwash_row(s, q, im))
+            return -1;
     }
     return 0;
 }
@@ -450,6 +545,8 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
                 sc *= nu0;
             }
         }
+    p->hmax = 3.0 / (g->k + g->delta + g->mu * gam);
+    if (p->hmax > 0.25) p->hmax = 0.25;
     return 0;
 }
 
@@ -480,6 +577,11 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
         if (build_inner_grid(a, s, r) || build_w(s, r))
             goto nomem;
         blade_op *b = &s->bl[r];
+        b->k0 = malloc(sizeof(double complex) * b->g.n);
+        if (!b->k0)
+            goto nomem;
+        for (int i = 0; i < b->g.n; i++)
+            b->k0[i] = dt_kernel_k0(&s->kg, b->g.x[i]);
         for (int j = 0; j < 2; j++) {
             b->fiso[j] = malloc(sizeof(double complex) * b->g.n);
             if (!b->fiso[j])
@@ -509,9 +611,16 @@ nomem:
 
 /* ---- per-phase assembly and solution --------------------------------------- */
 
-static dt_status tail_kernel(const pair_op *p, double phase, int nterms,
-                             double complex *T)
+/* The far-field lattice sums at one phase: T[l], the regular kernel at the
+ * Chebyshev separations, and *cf0, the LE upwash per unit source jump at the
+ * source LE. */
+static dt_status tail_kernel(const dt_aero *a, const kstate *s, const pair_op *p,
+                             double phase, double complex *T, double complex *cf0)
 {
+    int nterms = a->res.tail_terms;
+    dt_status st = dt_upwash_lattice(&s->kg, s->P, a->cas.stagger, p->b, p->N0, phase, cf0);
+    if (st != DT_OK)
+        return st;
     for (int l = 0; l < p->nu; l++)
         T[l] = 0;
     for (int sgn = 0; sgn < 2; sgn++) {
@@ -547,6 +656,42 @@ static double complex cheb_eval(const pair_op *p, const double complex *T, doubl
     return num / den;
 }
 
+typedef struct { const pair_op *p; const double complex *T; } tctx;
+
+static double complex f_tail_le(const void *ctx, double t)
+{
+    const tctx *c = ctx;
+    return cheb_eval(c->p, c->T, -t);   /* target point 0, source point t */
+}
+
+/* cvec[j]: the weights of sum_n e^{i m phase} C_n over the near images below
+ * (their rows) and the far images, whose upwash c(x') follows from its value
+ * cf0 at the source LE by dc/dx' = ik c - T(-x'):
+ *   c_far(x') = e^{ikx'} [ cf0 - int_0^{x'} e^{-ikt} T(-t) dt ]. */
+static void le_upwash_vector(const kstate *s, const pair_op *p, const blade_op *bs,
+                             double phase, const double complex *T, double complex cf0,
+                             double complex *cvec)
+{
+    int ns = bs->g.n;
+    tctx c = { p, T };
+    double complex J = 0;
+    double xprev = 0.0;
+    for (int j = 0; j < ns; j++) {
+        double x = bs->g.x[j];
+        J += chord_integral(f_tail_le, &c, s->k, xprev, x, p->hmax);
+        xprev = x;
+        cvec[j] = bs->g.w[j] * cexp(I * s->k * x) * (cf0 - J);
+    }
+    for (int i = 0; i < p->nnear; i++) {
+        const image_op *im = &p->near[i];
+        if (!im->C)
+            continue;
+        double complex e = cexp(I * im->m * phase);
+        for (int j = 0; j < ns; j++)
+            cvec[j] += e * im->C[j];
+    }
+}
+
 static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
 {
     int N = s->ntot, K = s->K;
@@ -564,7 +709,8 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             double complex T[MAXU];
             if (!Qs)
                 return DT_ENOMEM;
-            dt_status st = tail_kernel(p, phase, a->res.tail_terms, T);
+            double complex cf0;
+            dt_status st = tail_kernel(a, s, p, phase, T, &cf0);
             if (st != DT_OK) {
                 free(Qs);
                 return st;
@@ -600,6 +746,15 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 for (int row = 0; row < nt; row++)
                     for (int j = 0; j < ns; j++)
                         blk[(size_t)row * N + j] += e * im->A[(size_t)row * ns + j];
+            }
+            /* The LE upwash of every blade below: block += K0(x) (x) cvec.
+             * Qs's first row is reused as the vector. */
+            double complex *cvec = Qs;
+            le_upwash_vector(s, p, bs, phase, T, cf0, cvec);
+            for (int row = 0; row < nt; row++) {
+                double complex k0 = bt->k0[row];
+                for (int j = 0; j < ns; j++)
+                    blk[(size_t)row * N + j] += k0 * cvec[j];
             }
             free(Qs);
         }

@@ -1,0 +1,179 @@
+/* upwash.c — the leading-edge upwash kernels of upwash.h.
+ *
+ * The far-field halves.  With X0 = rho cosh(eta), Y = rho sinh(eta) and the
+ * boosted representation H0^(1)(mu rho) = (1/(i pi)) int e^{i mu (X cosh s -
+ * Y sinh s)} ds, the tail W+ = int_{X0}^inf e^{iaX} H0^(1)(mu rho(X))/2 dX is
+ *     W+ = (e^{iaX0}/(2 pi)) int_R e^{i mu rho cosh(s - eta)} / (a + mu cosh s) ds,
+ * and likewise W- with H0^(2) and the denominator mu cosh s - a.  Writing
+ * s = eta + w and zeta = cosh w - 1, both branches +-w fold into one integral
+ * over zeta along a ray zeta = t e^{i chi} (steepest descent at chi = pi/2),
+ * on which the integrand is e^{i mu rho zeta} times a rational function of
+ * zeta over sinh w = sqrt(zeta) sqrt(2 + zeta).  Turning the ray away from the
+ * real axis sweeps over the pole zeta_p = cosh(eta)/M - 1 + i (B/M) sinh(eta)
+ * of the W+ integrand when arg(zeta_p) < chi; its residue is exactly the
+ * convected mode, which then cancels.  Itil = conv + E+ + E-, with
+ *     E+- = e^{iaX0} (h' - i a h)/2 - (k/B)^2 W+-,   h = H0^(1,2)(mu rho),
+ * follows from integrating (mu^2 + d^2/dX^2) g by parts.  Checked against the
+ * direct definition of Itil to 1e-15 (tests/test_upwash.c). */
+#include "upwash.h"
+
+#include <gsl/gsl_sf_bessel.h>
+#include <math.h>
+
+double complex dt_upwash_cone(const dt_kg *g, double Y)
+{
+    double a = g->k - g->delta;
+    return cexp(-I * g->delta * Y) * (-0.5 * g->mu * g->mu * Y - I * a);
+}
+
+double complex dt_upwash_convected(const dt_kg *g, double X0, double Y)
+{
+    double B = g->B;
+    return cexp(-I * g->k * X0) * (g->k / B) * exp(-g->k * Y / B);
+}
+
+/* 10-point Gauss–Legendre on [-1, 1], nodes >= 0 (symmetric). */
+static const double gl_x[5] = { 0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
+                                0.8650633666889845, 0.9739065285171717 };
+static const double gl_w[5] = { 0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
+                                0.1494513499404319, 0.0666713443086881 };
+
+/* The folded path integrand.  On the ray zeta = v^2 e^{i sign chi} (sign +1
+ * for the H1 half, -1 for H2) with C = cosh w = 1 + zeta, the two branches
+ * +-w of the W-integrand sum to the rational R(zeta) = f(w) + f(-w), and
+ * those of the local Hankel terms (mu cosh s -+ a) to 2 (mu c C -+ a), so
+ *   E_sign = (e^{iaX0}/(2 pi)) e^{i sign Z} int_0^inf e^{i sign Z zeta} G(zeta) J dv,
+ *   G = 2 (mu c C - sign a) - (mu^2 - a^2) R,   J = dzeta/dv / sinh w.
+ * G J depends on the direction (c, s) only, not on the distance. */
+typedef struct {
+    double a, mu, c, s;     /* a = k - delta; c, s = cosh, sinh of eta */
+    int sign;
+    double complex ray;     /* e^{i sign chi} */
+} path;
+
+static double complex path_gj(const path *p, double v)
+{
+    double complex zeta = v * v * p->ray, C = 1.0 + zeta;
+    double complex num = p->sign > 0 ? p->a + p->mu * p->c * C : p->mu * p->c * C - p->a;
+    double complex den = num * num - p->mu * p->mu * p->s * p->s * zeta * (2.0 + zeta);
+    double complex G = 2.0 * (p->mu * p->c * C - p->sign * p->a) -
+                       (p->mu * p->mu - p->a * p->a) * (2.0 * num / den);
+    return G * 2.0 * csqrt(p->ray) / csqrt(2.0 + zeta);
+}
+
+/* The ray of the H1 half: steepest descent (chi = pi/2) unless that passes
+ * within pi/8 of the pole zeta_p, then pi/4 away from it.  Returns chi; sets
+ * *convected (the pole not swept over) and *scale (the pole's v-scale). */
+static double h1_ray(const dt_kg *g, double c, double s, int *convected, double *scale)
+{
+    double M = g->mach, B = g->B;
+    double complex zp = (c / M - 1.0) + I * s * B / M;
+    double th = carg(zp), chi = M_PI / 2;
+    if (fabs(th - M_PI / 2) < M_PI / 8)
+        chi = th >= M_PI / 2 ? th - M_PI / 4 : th + M_PI / 4;
+    *convected = !(th < chi);
+    *scale = sqrt(cabs(zp));
+    return chi;
+}
+
+/* int_0^vmax f(v) dv for f = weight(v) * path_gj(v), by 10-point Gauss on
+ * panels that start at width h and double outwards until vmax/16. */
+typedef double complex (*vweight)(const void *ctx, double v);
+
+static double complex graded_integral(const path *p, vweight wfn, const void *ctx, double h,
+                                      double vmax)
+{
+    if (h > vmax / 8) h = vmax / 8;
+    double complex acc = 0;
+    for (double lo = 0.0; lo < vmax;) {
+        double hi = lo + h > vmax ? vmax : lo + h, mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+        for (int i = 0; i < 5; i++)
+            for (int sg = -1; sg <= 1; sg += 2) {
+                double v = mid + sg * gl_x[i] * half;
+                acc += gl_w[i] * half * wfn(ctx, v) * path_gj(p, v);
+            }
+        lo = hi;
+        if (h < vmax / 16) h *= 2;
+    }
+    return acc;
+}
+
+typedef struct { double Z; int sign; double complex ray; } point_ctx;
+
+static double complex point_weight(const void *ctx, double v)
+{
+    const point_ctx *q = ctx;
+    return cexp(I * q->sign * q->Z * v * v * q->ray);
+}
+
+void dt_upwash_far_halves(const dt_kg *g, double X0, double Y, double complex half[2],
+                          int *convected)
+{
+    double rho = sqrt((X0 - Y) * (X0 + Y)), c = X0 / rho, s = Y / rho;
+    double a = g->k - g->delta, Z = g->mu * rho, scale;
+    double chi = h1_ray(g, c, s, convected, &scale);
+    double complex pre = cexp(I * (a - g->k) * X0) / (2.0 * M_PI);
+    for (int h = 0; h < 2; h++) {
+        int sign = h ? -1 : 1;
+        double ch = h ? M_PI / 2 : chi, h0 = h ? 0.25 : fmin(0.25, 0.25 * scale);
+        path p = { a, g->mu, c, s, sign, cexp(I * sign * ch) };
+        point_ctx q = { Z, sign, p.ray };
+        double vmax = sqrt(40.0 / (Z * sin(ch)));
+        half[h] = pre * cexp(I * sign * Z) * graded_integral(&p, point_weight, &q, h0, vmax);
+    }
+}
+
+/* The lattice sum along the ray of the far images: nu = N + b, N >= N0,
+ * X0 = P nu sin(xi), Y = B P nu cos(xi), rho = nu T, T = P sqrt(sin^2 xi -
+ * B^2 cos^2 xi).  The distance enters each half only through
+ * e^{nu (i theta + i sign mu T zeta)}, theta = sign mu T - delta P sin(xi), so
+ * the sum over N is a geometric series inside the path integral:
+ *   sum_N e^{-iN phase} e^{nu L} = e^{(N0 + b) L - i N0 phase} / (1 - e^{L - i phase}),
+ * with |e^{L}| = e^{-mu T v^2 sin chi} < 1 for v > 0.  At v = 0 the ratio is
+ * the Lerch z = e^{i (theta - phase)}: its peak 1/(1 - z e^{-mu T v^2}) of
+ * width sqrt|1 - z| is resolved by panels starting at a sixteenth of it. */
+typedef struct {
+    double complex itheta, isz;   /* i theta, i sign mu T e^{i sign chi} */
+    double phase, nb;             /* phase; N0 + b */
+    int N0;
+} lattice_ctx;
+
+static double complex lattice_weight(const void *ctx, double v)
+{
+    const lattice_ctx *q = ctx;
+    double complex L = q->itheta + q->isz * v * v;
+    return cexp(q->nb * L - I * q->N0 * q->phase) / (1.0 - cexp(L - I * q->phase));
+}
+
+dt_status dt_upwash_lattice(const dt_kg *g, double P, double stagger, double b, int N0,
+                            double phase, double complex *sum)
+{
+    double sn = sin(stagger), cs = cos(stagger), B = g->B, a = g->k - g->delta;
+    double T = P * sqrt(sn * sn - B * B * cs * cs), c = P * sn / T, s = B * P * cs / T;
+    double nb = N0 + b;
+    if (!(T > 0.0) || !(nb > 0.0))
+        return DT_EINVAL;
+    int convected;
+    double scale, chi = h1_ray(g, c, s, &convected, &scale);
+    *sum = 0;
+    for (int h = 0; h < 2; h++) {
+        int sign = h ? -1 : 1;
+        double ch = h ? M_PI / 2 : chi;
+        double theta = sign * g->mu * T - g->delta * P * sn;
+        double complex z = cexp(I * (theta - phase));
+        double d = cabs(1.0 - z);
+        if (d < 1e-13)
+            return DT_ESINGULAR;   /* exactly at an acoustic resonance */
+        path p = { a, g->mu, c, s, sign, cexp(I * sign * ch) };
+        lattice_ctx q = { I * theta, I * sign * g->mu * T * p.ray, phase, nb, N0 };
+        double lam = g->mu * T * sin(ch);
+        double vmax = sqrt(40.0 / (nb * lam)) + sqrt(d / lam);
+        double h0 = fmin(sqrt(d / lam) / 16.0, h ? 0.25 : fmin(0.25, 0.25 * scale));
+        *sum += graded_integral(&p, lattice_weight, &q, h0, vmax) / (2.0 * M_PI);
+    }
+    if (convected) {   /* (k/B) sum e^{-iN phase} e^{-k nu P e^{i xi}}; |ratio| < 1 for k > 0 */
+        double complex ex = cexp(I * stagger), r = cexp(-g->k * P * ex - I * phase);
+        *sum += (g->k / B) * cexp(-g->k * P * ex * nb - I * N0 * phase) / (1.0 - r);
+    }
+    return DT_OK;
+}
