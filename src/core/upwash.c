@@ -77,7 +77,11 @@ static double h1_ray(const dt_kg *g, double c, double s, int *convected, double 
 }
 
 /* int_0^vmax f(v) dv for f = weight(v) * path_gj(v), by 10-point Gauss on
- * panels that start at width h and double outwards until vmax/16. */
+ * graded panels: width h at first, then doubling but never wider than half
+ * the distance from 0 (nor vmax/16), so that a peak at v = 0 and the pole
+ * near the ray (at v ~ sqrt|zeta_p|, within ~0.4 of that off the ray) each lie
+ * at least a panel's half-width from every panel: Gauss then converges like
+ * 3^{-20}. */
 typedef double complex (*vweight)(const void *ctx, double v);
 
 static double complex graded_integral(const path *p, vweight wfn, const void *ctx, double h,
@@ -93,7 +97,7 @@ static double complex graded_integral(const path *p, vweight wfn, const void *ct
                 acc += gl_w[i] * half * wfn(ctx, v) * path_gj(p, v);
             }
         lo = hi;
-        if (h < vmax / 16) h *= 2;
+        h = fmin(2.0 * h, fmax(h, fmin(0.3 * lo, vmax / 16)));
     }
     return acc;
 }
