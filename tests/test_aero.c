@@ -1,6 +1,7 @@
 /* test_aero.c — the aerodynamic core against the validation ladder of
  * physics.md §4: the isolated plate (published numbers, Ackeret limit), the
- * quasi-steady wave-reflection solution of Cascade B, the phase-average
+ * exact k -> 0 ray tracing of Cascade B and the converged Adamczyk-Goldstein
+ * coefficients at k = 1 (shared/validation, copied here), the phase-average
  * identity, the eps = 0 identity between the detuned and the tuned solvers,
  * convergence under refinement of every discretisation parameter, continuity
  * in eps and across an acoustic resonance, and refusal of geometry the theory
@@ -58,29 +59,146 @@ static void test_isolated_plate(void)
     ok(fabs(cl - 4.0 / B) / (4.0 / B) < 1e-5, "Ackeret limit: C_L/alpha = %.7f vs 4/B = %.7f", cl, 4.0 / B);
 }
 
-/* Cascade B at k -> 0, beta = 90 deg, uniform upwash w = 1: the pressure jump
- * follows from wave reflection alone (derivation in doc/aero-method.md §6):
- * piecewise constant with breaks where the Mach waves strike. */
-static void test_quasi_steady(void)
+/* Open a validation file copied into tests/ from shared/validation (numbers
+ * this project did not compute), skipping its '#' comment lines and header. */
+static FILE *open_validation(const char *name, char *line, size_t len)
 {
+    char path[4096];
+    const char *dir = getenv("TESTS_SRCDIR");
+    snprintf(path, sizeof path, "%s/%s", dir ? dir : ".", name);
+    FILE *f = fopen(path, "r");
+    while (f && fgets(line, (int)len, f) && line[0] == '#')
+        ;
+    return f;   /* positioned after the header line */
+}
+
+/* The pitch basis of the steady file: unit pitch LE up about the LE, upwash
+ * w = -1 - ik x = -(1 + ik/2) [w = 1] - ik [w = x - 1/2]. */
+static double complex pitch_le(double k, double complex w1, double complex wx)
+{
+    return -(1.0 + 0.5 * I * k) * w1 - I * k * wx;
+}
+
+/* shared/validation/steady_cascadeB.csv: the exact k -> 0 pressure jump of
+ * Cascade B by ray tracing with every reflection (piecewise constant on four
+ * pieces), its lift and its moment about the LE (int x dp).  The solver at
+ * k = 0.005 and 0.0025, extrapolated linearly to k = 0, must meet every piece
+ * (three points inside each), the lift and the moment to 1e-4 relative to the
+ * largest piece — issue 9's demand; the extrapolation error is O(k^2) ~ 1e-5.
+ * beta = 0 is left out: as k -> 0 it sits on an acoustic resonance (at
+ * k = 0.005 the resonant phases are 359.25 and 359.88 deg); the independent
+ * ray tracing (tests/ray_steady) covers it at k = 0 itself. */
+static void test_steady_limit(void)
+{
+    char line[1024];
+    FILE *f = open_validation("steady_cascadeB.csv", line, sizeof line);
+    if (!f) {
+        ok(0, "steady_cascadeB.csv readable (TESTS_SRCDIR)");
+        return;
+    }
     dt_cascade c = dt_cascade_b();
     dt_aero *a;
     dt_aero_new(&c, NULL, &a);
-    double B = sqrt(c.mach * c.mach - 1.0), beta = M_PI / 2, k = 1e-5;
-    double complex e = cexp(I * beta), dp1 = (-4.0 + 2.0 * e) / (B * (1.0 - 1.0 / e));
-    double S = 1.0 / c.solidity, sx = S * sin(c.stagger), D = B * S * cos(c.stagger);
-    double x1 = 2 * D, x2 = 1 + D - sx, x3 = sx + D;   /* 0.478, 0.642, 0.836 */
-    double worst = 0;
-    for (double x = 0.02; x < 1.0; x += 0.04) {
-        if (fabs(x - x1) < 0.01 || fabs(x - x2) < 0.01 || fabs(x - x3) < 0.01)
+    double B = sqrt(c.mach * c.mach - 1.0), S = 1.0 / c.solidity;
+    double sns = B * S * cos(c.stagger), sps = S * sin(c.stagger), s1 = sps - sns;
+    double edge[5] = { 0.0, 2 * sns, 1.0 - s1, sps + sns, 1.0 };
+    double ks[2] = { 0.005, 0.0025 };
+    int rows = 0;
+    double worst = 0, worst_lm = 0;
+    while (fgets(line, sizeof line, f)) {
+        double v[13];
+        if (sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1],
+                   &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10], &v[11],
+                   &v[12]) != 13)
             continue;
-        double complex dp, pred;
-        dt_aero_pressure(a, k, beta, 1, 0, 0, 0, 1, &x, &dp);
-        pred = x < x1 ? -2 / B : x < x2 ? -4 / B : x < x3 ? -4 / B + dp1 / e : (-4 + 2 * e) / B + dp1 / e;
-        double d = cabs(dp - pred) / cabs(pred);
-        if (d > worst) worst = d;
+        if (v[0] == 0.0)
+            continue;
+        rows++;
+        double beta = v[0] * M_PI / 180, big = 0;
+        double complex piece[4];
+        for (int p = 0; p < 4; p++) {
+            piece[p] = v[1 + 2 * p] + I * v[2 + 2 * p];
+            if (cabs(piece[p]) > big) big = cabs(piece[p]);
+        }
+        double x[12];
+        for (int p = 0, n = 0; p < 4; p++)
+            for (int q = 1; q <= 3; q++)
+                x[n++] = edge[p] + (edge[p + 1] - edge[p]) * q / 4.0;
+        double complex dp[2][12], dpx[2][12], lm[2][2];
+        for (int i = 0; i < 2; i++) {
+            dt_aero_pressure(a, ks[i], beta, 1, 0, 0, 0, 12, x, dp[i]);
+            dt_aero_pressure(a, ks[i], beta, 1, 0, 0, 1, 12, x, dpx[i]);
+            dt_blade_loads L;
+            dt_aero_loads(a, ks[i], beta, 1, &L);
+            lm[i][0] = pitch_le(ks[i], L.lift[0][0][0], L.lift[0][0][1]);
+            lm[i][1] = pitch_le(ks[i], L.moment[0][0][0], L.moment[0][0][1]);
+        }
+        for (int n = 0; n < 12; n++) {
+            double complex d0 = pitch_le(ks[0], dp[0][n], dpx[0][n]);
+            double complex d1 = pitch_le(ks[1], dp[1][n], dpx[1][n]);
+            double d = cabs(2.0 * d1 - d0 - piece[n / 3]) / big;
+            if (d > worst) worst = d;
+        }
+        double complex lift = v[9] + I * v[10], mom = v[11] + I * v[12];
+        double dl = cabs(2.0 * lm[1][0] - lm[0][0] - lift) / big;
+        double dm = cabs(2.0 * lm[1][1] - lm[0][1] - mom) / big;
+        if (dl > worst_lm) worst_lm = dl;
+        if (dm > worst_lm) worst_lm = dm;
     }
-    ok(worst < 1e-4, "quasi-steady Cascade B, beta = 90: dp matches wave reflection (worst %.1e)", worst);
+    fclose(f);
+    ok(rows == 11 && worst < 1e-4,
+       "k -> 0: Cascade B's pressure jump meets the exact ray tracing on every piece at %d phases (worst %.1e of the largest piece)",
+       rows, worst);
+    ok(rows == 11 && worst_lm < 1e-4,
+       "k -> 0: ... and its lift and moment about the LE (worst %.1e)", worst_lm);
+    dt_aero_free(a);
+}
+
+/* shared/validation/ag_cascadeB_k1_ea050.csv: the converged Adamczyk &
+ * Goldstein (1978) infinite-cascade coefficients of Cascade B at k = 1, EA at
+ * midchord (their uncertainty ~5e-6).  Issue 9 asks 1e-4 relative to the
+ * largest coefficient at every phase more than 1 deg from a resonance; the
+ * one phase 0.27 deg from the resonance at 209.7 deg is asserted on its own
+ * (the coefficients are continuous through the cusp, and converged there). */
+static void test_adamczyk_goldstein(void)
+{
+    char line[1024];
+    FILE *f = open_validation("ag_cascadeB_k1_ea050.csv", line, sizeof line);
+    if (!f) {
+        ok(0, "ag_cascadeB_k1_ea050.csv readable (TESTS_SRCDIR)");
+        return;
+    }
+    dt_cascade c = dt_cascade_b();
+    dt_aero *a;
+    dt_aero_new(&c, NULL, &a);
+    int rows = 0, bad = 0;
+    double worst = 0, worst_res = 0;
+    while (fgets(line, sizeof line, f)) {
+        double v[11];
+        if (sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2],
+                   &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10]) != 11)
+            continue;
+        rows++;
+        dt_status st;
+        dt_tuned_coefs t = tuned(a, 1.0, v[0], 0.5, &st);
+        bad += st != DT_OK;
+        double complex ours[4] = { t.lhh, t.lha, t.lah, t.laa }, ref[4];
+        double big = 0, dev = 0;
+        for (int q = 0; q < 4; q++) {
+            ref[q] = v[2 + 2 * q] + I * v[3 + 2 * q];
+            if (cabs(ref[q]) > big) big = cabs(ref[q]);
+        }
+        for (int q = 0; q < 4; q++)
+            if (cabs(ours[q] - ref[q]) > dev) dev = cabs(ours[q] - ref[q]);
+        if (v[1] >= 1.0 && dev / big > worst) worst = dev / big;
+        if (v[1] < 1.0 && dev / big > worst_res) worst_res = dev / big;
+    }
+    fclose(f);
+    ok(rows == 12 && bad == 0 && worst < 1e-4,
+       "Cascade B, k = 1: the converged Adamczyk-Goldstein coefficients at 11 phases (worst %.1e of the largest)",
+       worst);
+    ok(rows == 12 && bad == 0 && worst_res < 1e-4,
+       "... and at beta = 210, 0.27 deg from the resonance (%.1e)", worst_res);
     dt_aero_free(a);
 }
 
@@ -135,12 +253,14 @@ static void test_phase_average(void)
  * and, seen from the odd blade, [l^o]_Ro(2 beta) + e^{-i beta} [l^e]_Ro(2 beta).
  * The identity is exact; the two solvers sum the far field over different
  * periods (S and 2S), so they agree to 1e-10 once both are converged to that
- * level — hence the fine resolution here (the defaults agree to ~2e-6). */
+ * level — hence the fine resolution here (the defaults agree to ~1e-6).  The
+ * far-field expansion needs 14 terms for 1e-10 at k = 0.3, where the slowly
+ * decaying tail is longest (10 terms leave 3e-10 there). */
 static void test_eps0_identity(void)
 {
     dt_cascade c = dt_cascade_b();
     dt_aero *a;
-    dt_aero_resolution fine = { 10, 10, 10.0, 10, 0 };
+    dt_aero_resolution fine = { 10, 10, 10.0, 14, 0 };
     dt_aero_new(&c, &fine, &a);
     double worst = 0;
     int bad = 0;
@@ -323,7 +443,8 @@ static void test_refusals(void)
 int main(void)
 {
     test_isolated_plate();
-    test_quasi_steady();
+    test_steady_limit();
+    test_adamczyk_goldstein();
     test_phase_average();
     test_eps0_identity();
     test_convergence();
