@@ -16,21 +16,64 @@ ok $? "one row per interblade phase of the 12-blade rotor, nothing else ($rows r
 phases=$(printf '%s\n' "$OUT" | tail -n +2 | cut -d, -f1 | tr '\n' ' ')
 [ "$phases" = "0 30 60 90 120 150 180 210 240 270 300 330 " ]
 ok $? "the phases are 360 r/N" "$phases"
+# %.12g drops trailing zeros (-3.42388048 is -3.42388048000), so a field with
+# fewer than 10 digits passes only if it is its own 12-digit rendering.
 short=$(printf '%s\n' "$OUT" | tail -n +2 | tr ',' '\n' | grep -v '^[0-9]*$' |
-        awk '{ d = $0; gsub(/^-|\.|e.*$/, "", d); sub(/^0+/, "", d); if (length(d) < 10) n++ } END { print n + 0 }')
-[ "$short" -eq 0 ]
-ok $? "every coefficient carries at least 10 significant digits ($short short)"
+        awk '{ d = $0; gsub(/^-|\.|e.*$/, "", d); sub(/^0+/, "", d)
+               if (length(d) < 10 && sprintf("%.12g", $0 + 0) != $0) n++; t++ }
+             END { print n + 0; exit t != 96 }')
+[ $? -eq 0 ] && [ "$short" -eq 0 ]
+ok $? "every coefficient carries at least 10 significant digits ($short short of 96)"
 
 run -q -e 'cascade B; set k 1; set format csv; aero 90 45.5'
-expect 0 "aero at listed phases" '^90,-0\.7251' '^$'
-[ "$(printf '%s\n' "$OUT" | wc -l)" -eq 3 ]
-ok $? "... one row per listed phase"
+expect 0 "aero at listed phases" '^90,' '^$'
+[ "$(printf '%s\n' "$OUT" | wc -l)" -eq 3 ] && printf '%s\n' "$OUT" | grep -q '^45\.5,'
+ok $? "... one row per listed phase" "$OUT"
+
+# Against numbers this program did not compute (copied from shared/validation):
+# the converged Adamczyk-Goldstein coefficients of Cascade B at k = 1, EA at
+# midchord, to 1e-4 of the largest coefficient at every phase more than 1 deg
+# from a resonance (issue 9's demand; the solver claims ~1e-5).
+ag="$TESTS_SRCDIR/ag_cascadeB_k1_ea050.csv"
+run -q -e 'cascade B; set k 1; set ea 0.5; set format csv; aero'
+cmp=$(printf '%s\n' "$OUT" | awk -F, -v ref="$ag" '
+    BEGIN { while ((getline l < ref) > 0) if (l !~ /^#/ && l !~ /^beta/) { split(l, f, ",");
+            if (f[2] >= 1) { want[f[1] + 0] = l; n++ } } }
+    NR > 1 && (($1 + 0) in want) { split(want[$1 + 0], r, ","); big = 0; dev = 0;
+        for (q = 0; q < 4; q++) { a = r[3 + 2 * q]; b = r[4 + 2 * q];
+            m = sqrt(a * a + b * b); if (m > big) big = m;
+            d = sqrt(($(2 + 2 * q) - a)^2 + ($(3 + 2 * q) - b)^2); if (d > dev) dev = d }
+        if (dev / big > worst) worst = dev / big; seen++ }
+    END { printf "%d %d %.2e", seen, n, worst; exit !(seen == n && n == 11 && worst < 1e-4) }')
+ok $? "aero meets the converged Adamczyk-Goldstein coefficients (phases seen, expected, worst: $cmp)"
+
+# The exact k -> 0 limit (ray tracing, shared/validation/steady_cascadeB.csv):
+# pitch about the LE (set ea 0), lift = -l_ha pi k^2/8 and the moment about the
+# LE, int x dp = -l_aa pi k^2/16, at k = 0.005 and 0.0025 extrapolated to 0, to
+# 1e-4 of the largest piece (beta = 0 sits on a resonance as k -> 0; left out).
+st="$TESTS_SRCDIR/steady_cascadeB.csv"
+run -q -e 'cascade B; set ea 0; set k 0.005; set format csv; aero 30 90 150 210 270 330'
+k1=$OUT
+run -q -e 'cascade B; set ea 0; set k 0.0025; set format csv; aero 30 90 150 210 270 330'
+cmp=$( { printf '%s\n' "$k1" | sed 's/^/A,/'; printf '%s\n' "$OUT" | sed 's/^/B,/'; } | awk -F, -v ref="$st" '
+    BEGIN { pi = atan2(0, -1); while ((getline l < ref) > 0) if (l !~ /^#/ && l !~ /^beta/) {
+            split(l, f, ","); lr[f[1] + 0] = f[10]; li[f[1] + 0] = f[11]; mr[f[1] + 0] = f[12]; mi[f[1] + 0] = f[13];
+            big = 0; for (p = 0; p < 4; p++) { m = sqrt(f[2 + 2 * p]^2 + f[3 + 2 * p]^2); if (m > big) big = m }
+            bg[f[1] + 0] = big } }
+    $2 ~ /^[0-9]/ { c = ($1 == "A") ? -pi * 0.005^2 : -pi * 0.0025^2; b = $2 + 0;
+        L[$1, b, 1] = $5 * c / 8; L[$1, b, 2] = $6 * c / 8; L[$1, b, 3] = $9 * c / 16; L[$1, b, 4] = $10 * c / 16; seen[b] = 1 }
+    END { for (b in seen) { n++;
+            d1 = sqrt((2 * L["B", b, 1] - L["A", b, 1] - lr[b])^2 + (2 * L["B", b, 2] - L["A", b, 2] - li[b])^2) / bg[b];
+            d2 = sqrt((2 * L["B", b, 3] - L["A", b, 3] - mr[b])^2 + (2 * L["B", b, 4] - L["A", b, 4] - mi[b])^2) / bg[b];
+            if (d1 > w) w = d1; if (d2 > w) w = d2 }
+          printf "%d phases, worst %.2e", n, w; exit !(n == 6 && w < 1e-4) }')
+ok $? "k -> 0: aero's lift and moment meet the exact ray tracing ($cmp)"
 
 run -q -e 'cascade B; set k 1; aero'
 expect 0 "the table marks the phase within 1 degree of the resonance at 209.7 deg" '^ +210 .*resonance$' '^$'
 printf '%s\n' "$OUT" | grep -E '^ +(180|240) ' | grep -q resonance
 ok $((! $?)) "... and only that one" "$OUT"
-printf '%s\n' "$OUT" | grep -q 'estimated relative accuracy [0-9]e-0[5-9]'
+printf '%s\n' "$OUT" | grep -q 'estimated relative accuracy [0-9.]*e-0[5-9]'
 ok $? "the table states the accuracy estimate" "$OUT"
 
 run -q -e 'cascade B; set detuning 10%; set k 1; set format csv; influence'
