@@ -329,7 +329,14 @@ static int near_images(const dt_aero *a, kstate *s, int r, int q, pair_op *p)
     double S = a->d.spacing, P = s->P;
     double sn = sin(a->cas.stagger), cs = cos(a->cas.stagger);
     double reach = 1.0 / (sn + a->d.beta_m * cs);   /* above: Mach line must reach x < 1 */
-    double far = a->res.near_dist * S;
+    /* Far images are summed by an expansion in 1/nu of kernels whose chord
+     * separations must all lie inside the Mach cone: the source chord has to
+     * be a quarter chord beyond the Mach line through the target LE,
+     * nu P (sin xi - B cos xi) >= 1.25.  Near M cos(xi) -> 1 that takes many
+     * spacings; for Cascade B near_dist (4 spacings) is the larger. */
+    double far = a->res.near_dist * S, cone = 1.25 / (sn - a->d.beta_m * cs);
+    if (far < cone)
+        far = cone;
     p->c0 = s->c[q] - s->c[r];
     int mhi = (int)floor((reach - p->c0) / P) + 1;
     int mfar = (int)floor((-far - p->c0) / P);      /* all m <= mfar are far */
