@@ -240,7 +240,8 @@ tm resize-window -t "$T" -x 100 -y 30
 wait_for '^ Up/Dn select' && [ "$(screen | wc -l)" -ge 30 ] &&
     screen | sed -n '30p' | grep -Eq 'q quit'
 ok $? "after a resize to 100x30 the key bar is on row 30" "$(screen)"
-screen | grep -qE '\|-{50,}'
+# the zero line, marks on it included (a marginal mode may sit there)
+screen | grep -qE '^ +0 \|[-a-zA-Z*]{50,}'
 ok $? "... and the chart is wider" "$(screen)"
 tm resize-window -t "$T" -x 70 -y 20
 wait_for 'needs 80x24; this window is 70x20'

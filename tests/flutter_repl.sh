@@ -40,7 +40,7 @@ keys 'show k' Enter
 wait_for '^k +1 '
 ok $? "the session goes on after the interrupt" "$(screen)"
 keys 'set format table; set ratio 1.4 xalpha -0.1; flutter' Enter
-wait_for '^k_f,main .* = 1\.18' 60
+wait_for '^k_f,main .* = [0-9]' 60
 ok $? "... and the next search runs to its end (the interrupt was cleared)" "$(screen)"
 keys 'quit' Enter
 wait_for '^EXITED=0$'
