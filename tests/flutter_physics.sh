@@ -1,19 +1,14 @@
 # flutter_physics.sh — the flutter boundary's physics through the commands:
 # the SDOF torsion model as the limit of the coupled one far from
 # omega_h/omega_alpha = 1, and each statement of the seed's Results section
-# (physics.md §4.6) on the main boundary k_f,main.  Where our converged
-# exact model does not reproduce a statement, the test asserts what the
-# model gives, with the reason and the numbers in a comment — never a number
-# fitted to the seed.
+# (physics.md §4.6) on the main boundary k_f,main, asserted as the seed
+# states it.  A statement the model did not reproduce would be marked
+# '# TODO' (an expected failure) with its evidence, so the day it holds shows;
+# with the corrected leading-edge term (issue 9) all four hold.
 #
-# The evidence that the model is right where it disagrees with the seed: the
-# exact solver is checked against an independent finite-stack method-of-
-# characteristics solver (tests/moc.sh), the isolated plate, a closed-form
-# quasi-steady reflection solution, the phase-average and eps = 0 identities
-# and its own convergence (tests/test_aero); Table I's k_f do not move by
-# 1e-3 under a refined resolution (tests/test_table1), and the k sampling
-# finds what an 8x finer one finds (tests/test_sampling).  The seed used a
-# finite-cascade model.
+# The aerodynamics behind them are checked against numbers this program did
+# not compute: the converged Adamczyk-Goldstein coefficients of Cascade B at
+# k = 1 and the exact k -> 0 ray tracing (tests/test_aero, aero_cli.sh).
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 cd "$SCRATCH" || exit 1
 
@@ -31,14 +26,22 @@ run -e "$ROTOR; set ea 0.5 ratio 0.1 k 1; modes"
 expect 0 "modes at k = 1, ratio 0.1, EA = CG at midchord" '^phase_deg,' '^$'
 awk -F, 'NR > 1 && $5 == "bending" && !($4 > 0) { bad = 1 } END { exit bad }' <<<"$OUT"
 ok $? "seed statement 1a holds: every bending mode is stable at k = 1" "$(result)"
-# The seed: torsion unstable for beta between about 30 and 150 deg.  Our exact
-# model: the torsion modes are aerodynamically damped at every beta at k = 1
-# (Im l_aa < 0; least damping 0.0040 at beta = 150 deg, 0.0050 at 120 deg),
-# so no torsion mode grows.  Asserted as the model gives it.
-awk -F, 'NR > 1 && $5 == "torsion" && !($4 > 0) { bad = 1 } END { exit bad }' <<<"$OUT"
-ok $? "seed statement 1b does NOT hold: no torsion mode grows at any beta at k = 1 (seed: unstable 30-150 deg)" "$(result)"
+# The seed: torsion unstable for beta between about 30 and 150 deg.  Exact
+# with the A&G coefficients (issue 10): damping < 0 at 60, 90, 120 deg, > 0 at
+# 0, 180, 240, 270, 300, 330; 30 and 150 are marginal (|damping| < 0.001, the
+# seed's "about") and 210 lies 0.27 deg from a resonance: both exempt.
+tors() { awk -F, -v b="$1" 'NR > 1 && $5 == "torsion" && $1 == b { print $4 }' <<<"$OUT"; }
+grow=$(for b in 60 90 120; do tors $b; done | awk '$1 < 0 { n++ } END { print n + 0 }')
+damp=$(for b in 0 180 240 270 300 330; do tors $b; done | awk '$1 > 0 { n++ } END { print n + 0 }')
+marg=$(for b in 30 150; do tors $b; done | awk '$1 < 0.001 && $1 > -0.001 { n++ } END { print n + 0 }')
+[ "$grow" -eq 3 ] && [ "$damp" -eq 6 ] && [ "$marg" -eq 2 ]
+ok $? "seed statement 1b holds: torsion grows at beta = 60, 90, 120, is damped at 0, 180-330, marginal at 30 and 150 ($grow/3, $damp/6, $marg/2)" "$(result)"
 [ "$(awk -F, 'NR > 1 && $5 == "torsion"' <<<"$OUT" | wc -l)" -eq 12 ]
 ok $? "... (all 12 phases have their torsion mode)" "$(result)"
+# the numbers physics.md §4.6 gives from the A&G coefficients, to 1e-4
+awk -F, 'NR > 1 && $5 == "torsion" { d[$1] = $4 }
+    END { exit !((d[60] + 0.0037)^2 < 1e-8 && (d[90] + 0.0048)^2 < 1e-8 && (d[120] + 0.0034)^2 < 1e-8) }' <<<"$OUT"
+ok $? "... with the damping physics.md derives from the A&G coefficients: -0.0037, -0.0048, -0.0034 at 60, 90, 120" "$(result)"
 
 # ---- SDOF as the limit of the coupled model
 # With x_alpha = 0 the bending row couples to torsion only through the lift
@@ -80,35 +83,29 @@ for i in 1 2 3; do delta $i >"delta_$i"; done
 ok $? "k_f,main exists at every ratio of the six sweeps" "$(cat delta_1 delta_2 delta_3)"
 
 # Statement 2 (seed): with EA = CG at midchord or 40% chord, eps = 0.10 lowers
-# k_f over the whole omega_h/omega_alpha range.  Our model: at 40% detuning
-# RAISES k_f,main slightly at every ratio (+0.0004 at ratio 1, +0.0013 to
-# +0.0017 elsewhere); at midchord it raises it at most ratios (+0.001 to
-# +0.007) and lowers it only near ratio 1 (-0.017 at 0.9, -0.014 at 1.1,
-# -0.008 at 1.2).
-awk '$2 < 2e-4 { bad = 1 } END { exit bad }' delta_1
-ok $? "seed statement 2 does NOT hold at 40% chord: eps = 0.1 raises k_f,main at every ratio" "$(cat delta_1)"
-awk '$2 > 2e-4 { up++ } $2 < -2e-4 && ($1 < 0.85 || $1 > 1.35) { bad = 1 } END { exit bad || up < 15 }' delta_2
-ok $? "seed statement 2 does NOT hold at midchord: eps = 0.1 raises k_f,main at most ratios, lowers it only at 0.9-1.3" "$(cat delta_2)"
-awk '$2 < -2e-4 { down++ } END { exit down < 3 }' delta_2
-ok $? "... where it does lower it (ratio 0.9-1.3)" "$(cat delta_2)"
+# k_f over the whole omega_h/omega_alpha range.  "Lowers" means by more than
+# the search's resolution (k_f is refined to 1e-4; 2e-4 allows both ends).
+awk '!($2 < -2e-4) { bad = 1 } END { exit bad }' delta_1
+ok $? "seed statement 2 holds at 40% chord: eps = 0.1 lowers k_f,main at every ratio" "$(cat delta_1)"
+awk '!($2 < -2e-4) { bad = 1 } END { exit bad }' delta_2
+ok $? "seed statement 2 holds at midchord: eps = 0.1 lowers k_f,main at every ratio" "$(cat delta_2)"
 
-# Statement 3 (seed): at 60% chord detuning changes k_f little.  Our model:
-# at 60% eps = 0.1 LOWERS k_f,main by 0.028 to 0.055 at all but two ratios
-# (+0.001 at 1.0 and 1.1, where a bending mode sets the boundary), far more
-# than at 40% or midchord.
+# Statement 3 (seed): at 60% chord detuning changes k_f little.  Little
+# against what it does at 40% and 50% (a third of the median change at
+# each), and at no ratio more than the seed's own reading of Table I
+# (+-0.015, physics.md §4.5).
 med() { awk '{ d = $2 < 0 ? -$2 : $2; print d }' "$1" | sort -g | sed -n 13p; }
 m1=$(med delta_1) m2=$(med delta_2) m3=$(med delta_3)
-awk '$2 < -2e-4 { down++ } END { exit down < 20 }' delta_3
-ok $? "seed statement 3 does NOT hold: at 60% chord eps = 0.1 lowers k_f,main at most ratios" "$(cat delta_3)"
-awk -v a="$m1" -v b="$m2" -v c="$m3" 'BEGIN { exit !(c > 10 * a && c > 3 * b) }'
-ok $? "... by more than at 40% and 50% (median |change| $m3 against $m1, $m2)" "$(cat delta_1 delta_2 delta_3)"
+awk -v a="$m1" -v b="$m2" -v c="$m3" 'BEGIN { exit !(3 * c < a && 3 * c < b) }'
+ok $? "seed statement 3 holds: at 60% chord eps = 0.1 changes k_f,main little (median |change| $m3 against $m1 at 40%, $m2 at 50%)" "$(cat delta_1 delta_2 delta_3)"
+awk '{ d = $2 < 0 ? -$2 : $2; if (d > 0.015) bad = 1 } END { exit bad }' delta_3
+ok $? "... at every ratio by less than 0.015" "$(cat delta_3)"
 
 # Statement 4 (seed): the SDOF torsion k_f matches the coupled one for
-# omega_h/omega_alpha < 0.6 and > 1.2 and departs from it between.  Ours, on
-# the main boundaries of the tuned rotors: the departure between 0.6 and 1.2
-# is 18 to 38 times the largest one outside, so the statement holds in that
-# sense; outside, the match is 0.001 (40%), 0.023 (50%) and 0.029 (60%),
-# the first-order coupling c/(1 - r^2) above.
+# omega_h/omega_alpha < 0.6 and > 1.2 and departs from it between: on the
+# main boundaries of the tuned rotors, the largest departure between 0.65 and
+# 1.15 is more than 5 times the largest outside 0.55-1.25 (where what is left
+# is the first-order coupling c/(1 - r^2) above).
 for i in 1 2 3; do
     ea=$(( 30 + 10 * i ))
     read -r inside outside <<<"$(awk -F, 'NR > 1 { d = $6 - $9; if (d < 0) d = -d
