@@ -77,16 +77,17 @@ static double h1_ray(const dt_kg *g, double c, double s, int *convected, double 
 }
 
 /* int_0^vmax f(v) dv for f = weight(v) * path_gj(v), by 10-point Gauss on
- * graded panels: width h at first, then doubling but never wider than half
- * the distance from 0 (nor vmax/16), so that a peak at v = 0 and the pole
- * near the ray (at v ~ sqrt|zeta_p|, within ~0.4 of that off the ray) each lie
- * at least a panel's half-width from every panel: Gauss then converges like
- * 3^{-20}. */
+ * graded panels: width h at first, then doubling but never wider than a
+ * fraction of the distance from 0 (nor vmax/16), so that a peak at v = 0 and
+ * the pole near the H1 ray (at v ~ sqrt|zeta_p|, within ~0.4 of that off the
+ * ray) each lie at least a panel's half-width from every panel: Gauss then
+ * converges like 3^{-20}. */
 typedef double complex (*vweight)(const void *ctx, double v);
 
 static double complex graded_integral(const path *p, vweight wfn, const void *ctx, double h,
                                       double vmax)
 {
+    double grow = 0.3;
     if (h > vmax / 8) h = vmax / 8;
     double complex acc = 0;
     for (double lo = 0.0; lo < vmax;) {
@@ -97,7 +98,7 @@ static double complex graded_integral(const path *p, vweight wfn, const void *ct
                 acc += gl_w[i] * half * wfn(ctx, v) * path_gj(p, v);
             }
         lo = hi;
-        h = fmin(2.0 * h, fmax(h, fmin(0.3 * lo, vmax / 16)));
+        h = fmin(2.0 * h, fmax(h, fmin(grow * lo, vmax / 16)));
     }
     return acc;
 }
@@ -122,7 +123,7 @@ void dt_upwash_far_halves(const dt_kg *g, double X0, double Y, double complex ha
         double ch = h ? M_PI / 2 : chi, h0 = h ? 0.25 : fmin(0.25, 0.25 * scale);
         path p = { a, g->mu, c, s, sign, cexp(I * sign * ch) };
         point_ctx q = { Z, sign, p.ray };
-        double vmax = sqrt(40.0 / (Z * sin(ch)));
+        double vmax = sqrt(30.0 / (Z * sin(ch)));
         half[h] = pre * cexp(I * sign * Z) * graded_integral(&p, point_weight, &q, h0, vmax);
     }
 }
@@ -171,7 +172,7 @@ dt_status dt_upwash_lattice(const dt_kg *g, double P, double stagger, double b, 
         path p = { a, g->mu, c, s, sign, cexp(I * sign * ch) };
         lattice_ctx q = { I * theta, I * sign * g->mu * T * p.ray, phase, nb, N0 };
         double lam = g->mu * T * sin(ch);
-        double vmax = sqrt(40.0 / (nb * lam)) + sqrt(d / lam);
+        double vmax = sqrt(30.0 / (nb * lam)) + sqrt(d / lam);   /* e^{-30} */
         double h0 = fmin(sqrt(d / lam) / 16.0, h ? 0.25 : fmin(0.25, 0.25 * scale));
         *sum += graded_integral(&p, lattice_weight, &q, h0, vmax) / (2.0 * M_PI);
     }
