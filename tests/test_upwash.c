@@ -116,5 +116,19 @@ int main(void)
     /* (1 - z)^{-1/2}: 100 times closer is 10 times larger, to a few percent */
     double ratio = cabs(s8) / cabs(s6);
     ok(ratio > 8 && ratio < 11, "... and grows like (1 - z)^{-1/2} towards it (ratio %.2f for 1e-8 vs 1e-6)", ratio);
+    /* the prepared sum (fixed rule, one multiply and divide a node) equals the
+     * adaptive one, far from and close to (fallback) the resonance */
+    dt_upwash_tail ut;
+    double worst_tail = 0;
+    int bad = dt_upwash_tail_init(&ut, &g, P, 63.4 * M_PI / 180, -0.25, 5) != DT_OK;
+    double offs[7] = { 2.0, 0.5, 0.1, 1e-2, 1e-3, 1e-5, 1e-8 };
+    for (int i = 0; i < 14 && !bad; i++) {
+        double ph = theta + (i % 2 ? -1 : 1) * offs[i / 2];
+        double complex a1, a2;
+        bad |= dt_upwash_tail_sum(&ut, ph, &a1) || dt_upwash_lattice(&g, P, 63.4 * M_PI / 180, -0.25, 5, ph, &a2);
+        if (cabs(a1 - a2) / cabs(a2) > worst_tail) worst_tail = cabs(a1 - a2) / cabs(a2);
+    }
+    dt_upwash_tail_free(&ut);
+    ok(!bad && worst_tail < 1e-10, "the prepared lattice sum equals the adaptive one from 2 rad to 1e-8 of the resonance (worst %.1e)", worst_tail);
     return done_testing();
 }

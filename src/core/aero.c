@@ -55,6 +55,7 @@ typedef struct {
     double u[MAXU], ubary[MAXU];
     double complex *coef[2];   /* [nu][nterms] expansion coefficients in 1/nu */
     double hmax;            /* panel length for integrals of the far kernel along the chord */
+    dt_upwash_tail ut;      /* the far images' LE upwash at the source LE, prepared per k */
 } pair_op;
 
 typedef struct {
@@ -114,6 +115,7 @@ static void kstate_free(kstate *s)
             free(p->near);
             free(p->coef[0]);
             free(p->coef[1]);
+            dt_upwash_tail_free(&p->ut);
         }
     }
     free(s->M);
@@ -554,7 +556,7 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
         }
     p->hmax = 3.0 / (g->k + g->delta + g->mu * gam);
     if (p->hmax > 0.25) p->hmax = 0.25;
-    return 0;
+    return dt_upwash_tail_init(&p->ut, g, P, a->cas.stagger, p->b, p->N0) == DT_OK ? 0 : -1;
 }
 
 static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
@@ -621,11 +623,11 @@ nomem:
 /* The far-field lattice sums at one phase: T[l], the regular kernel at the
  * Chebyshev separations, and *cf0, the LE upwash per unit source jump at the
  * source LE. */
-static dt_status tail_kernel(const dt_aero *a, const kstate *s, const pair_op *p,
-                             double phase, double complex *T, double complex *cf0)
+static dt_status tail_kernel(const dt_aero *a, const pair_op *p, double phase,
+                             double complex *T, double complex *cf0)
 {
     int nterms = a->res.tail_terms;
-    dt_status st = dt_upwash_lattice(&s->kg, s->P, a->cas.stagger, p->b, p->N0, phase, cf0);
+    dt_status st = dt_upwash_tail_sum(&p->ut, phase, cf0);
     if (st != DT_OK)
         return st;
     for (int l = 0; l < p->nu; l++)
@@ -717,7 +719,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             if (!Qs)
                 return DT_ENOMEM;
             double complex cf0;
-            dt_status st = tail_kernel(a, s, p, phase, T, &cf0);
+            dt_status st = tail_kernel(a, p, phase, T, &cf0);
             if (st != DT_OK) {
                 free(Qs);
                 return st;

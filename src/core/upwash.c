@@ -19,6 +19,8 @@
 
 #include <gsl/gsl_sf_bessel.h>
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 double complex dt_upwash_cone(const dt_kg *g, double Y)
 {
@@ -76,30 +78,43 @@ static double h1_ray(const dt_kg *g, double c, double s, int *convected, double 
     return chi;
 }
 
-/* int_0^vmax f(v) dv for f = weight(v) * path_gj(v), by 10-point Gauss on
- * graded panels: width h at first, then doubling but never wider than a
- * fraction of the distance from 0 (nor vmax/16), so that a peak at v = 0 and
- * the pole near the H1 ray (at v ~ sqrt|zeta_p|, within ~0.4 of that off the
- * ray) each lie at least a panel's half-width from every panel: Gauss then
- * converges like 3^{-20}. */
+/* The nodes and weights of int_0^vmax by 10-point Gauss on graded panels:
+ * width h at first, then doubling but never wider than 0.3 of the distance
+ * from 0 (nor vmax/16), so that a peak at v = 0 and the pole near the H1
+ * ray (at v ~ sqrt|zeta_p|, within ~0.4 of that off the ray) each lie at
+ * least a panel's half-width from every panel: Gauss then converges like
+ * 3^{-20}.  Writes at most max nodes; returns how many the rule has. */
+static int graded_nodes(double h, double vmax, double *v, double *w, int max)
+{
+    if (h > vmax / 8) h = vmax / 8;
+    int n = 0;
+    for (double lo = 0.0; lo < vmax;) {
+        double hi = lo + h > vmax ? vmax : lo + h, mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+        for (int i = 0; i < 5; i++)
+            for (int sg = -1; sg <= 1; sg += 2, n++)
+                if (n < max && v) {
+                    v[n] = mid + sg * gl_x[i] * half;
+                    w[n] = gl_w[i] * half;
+                }
+        lo = hi;
+        h = fmin(2.0 * h, fmax(h, fmin(0.3 * lo, vmax / 16)));
+    }
+    return n;
+}
+
+enum { GRADED_MAX = 2000 };   /* far more than any rule here needs (~600) */
+
 typedef double complex (*vweight)(const void *ctx, double v);
 
 static double complex graded_integral(const path *p, vweight wfn, const void *ctx, double h,
                                       double vmax)
 {
-    double grow = 0.3;
-    if (h > vmax / 8) h = vmax / 8;
+    double v[GRADED_MAX], w[GRADED_MAX];
+    int n = graded_nodes(h, vmax, v, w, GRADED_MAX);
+    if (n > GRADED_MAX) n = GRADED_MAX;
     double complex acc = 0;
-    for (double lo = 0.0; lo < vmax;) {
-        double hi = lo + h > vmax ? vmax : lo + h, mid = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-        for (int i = 0; i < 5; i++)
-            for (int sg = -1; sg <= 1; sg += 2) {
-                double v = mid + sg * gl_x[i] * half;
-                acc += gl_w[i] * half * wfn(ctx, v) * path_gj(p, v);
-            }
-        lo = hi;
-        h = fmin(2.0 * h, fmax(h, fmin(grow * lo, vmax / 16)));
-    }
+    for (int i = 0; i < n; i++)
+        acc += w[i] * wfn(ctx, v[i]) * path_gj(p, v[i]);
     return acc;
 }
 
@@ -150,35 +165,144 @@ static double complex lattice_weight(const void *ctx, double v)
     return cexp(q->nb * L - I * q->N0 * q->phase) / (1.0 - cexp(L - I * q->phase));
 }
 
-dt_status dt_upwash_lattice(const dt_kg *g, double P, double stagger, double b, int N0,
-                            double phase, double complex *sum)
+/* The ray of the far images and the two halves' paths. */
+typedef struct {
+    double c, s, T, nb, scale;
+    int convected;
+    path p[2];
+    double theta[2], lam[2], h0[2];
+} ray_geometry;
+
+static dt_status ray_setup(const dt_kg *g, double P, double stagger, double b, int N0,
+                           ray_geometry *r)
 {
     double sn = sin(stagger), cs = cos(stagger), B = g->B, a = g->k - g->delta;
-    double T = P * sqrt(sn * sn - B * B * cs * cs), c = P * sn / T, s = B * P * cs / T;
-    double nb = N0 + b;
-    if (!(T > 0.0) || !(nb > 0.0))
+    r->T = P * sqrt(sn * sn - B * B * cs * cs);
+    r->nb = N0 + b;
+    if (!(r->T > 0.0) || !(r->nb > 0.0))
         return DT_EINVAL;
-    int convected;
-    double scale, chi = h1_ray(g, c, s, &convected, &scale);
-    *sum = 0;
+    r->c = P * sn / r->T;
+    r->s = B * P * cs / r->T;
+    double chi = h1_ray(g, r->c, r->s, &r->convected, &r->scale);
     for (int h = 0; h < 2; h++) {
         int sign = h ? -1 : 1;
         double ch = h ? M_PI / 2 : chi;
-        double theta = sign * g->mu * T - g->delta * P * sn;
-        double complex z = cexp(I * (theta - phase));
-        double d = cabs(1.0 - z);
-        if (d < 1e-13)
-            return DT_ESINGULAR;   /* exactly at an acoustic resonance */
-        path p = { a, g->mu, c, s, sign, cexp(I * sign * ch) };
-        lattice_ctx q = { I * theta, I * sign * g->mu * T * p.ray, phase, nb, N0 };
-        double lam = g->mu * T * sin(ch);
-        double vmax = sqrt(30.0 / (nb * lam)) + sqrt(d / lam);   /* e^{-30} */
-        double h0 = fmin(sqrt(d / lam) / 16.0, h ? 0.25 : fmin(0.25, 0.25 * scale));
-        *sum += graded_integral(&p, lattice_weight, &q, h0, vmax) / (2.0 * M_PI);
-    }
-    if (convected) {   /* (k/B) sum e^{-iN phase} e^{-k nu P e^{i xi}}; |ratio| < 1 for k > 0 */
-        double complex ex = cexp(I * stagger), r = cexp(-g->k * P * ex - I * phase);
-        *sum += (g->k / B) * cexp(-g->k * P * ex * nb - I * N0 * phase) / (1.0 - r);
+        r->p[h] = (path){ a, g->mu, r->c, r->s, sign, cexp(I * sign * ch) };
+        r->theta[h] = sign * g->mu * r->T - g->delta * P * sn;
+        r->lam[h] = g->mu * r->T * sin(ch);
+        r->h0[h] = h ? 0.25 : fmin(0.25, 0.25 * r->scale);
     }
     return DT_OK;
+}
+
+/* (k/B) sum_{N >= N0} e^{-iN phase} e^{-k nu P e^{i xi}}; |ratio| < 1 for k > 0. */
+static double complex convected_sum(const dt_kg *g, double P, double stagger, double nb, int N0,
+                                    double phase)
+{
+    double complex ex = cexp(I * stagger), r = cexp(-g->k * P * ex - I * phase);
+    return (g->k / g->B) * cexp(-g->k * P * ex * nb - I * N0 * phase) / (1.0 - r);
+}
+
+dt_status dt_upwash_lattice(const dt_kg *g, double P, double stagger, double b, int N0,
+                            double phase, double complex *sum)
+{
+    ray_geometry r;
+    dt_status st = ray_setup(g, P, stagger, b, N0, &r);
+    if (st != DT_OK)
+        return st;
+    *sum = 0;
+    for (int h = 0; h < 2; h++) {
+        double d = cabs(1.0 - cexp(I * (r.theta[h] - phase)));
+        if (d < 1e-13)
+            return DT_ESINGULAR;   /* exactly at an acoustic resonance */
+        lattice_ctx q = { I * r.theta[h], I * r.p[h].sign * g->mu * r.T * r.p[h].ray, phase,
+                          r.nb, N0 };
+        double vmax = sqrt(30.0 / (r.nb * r.lam[h])) + sqrt(d / r.lam[h]);   /* e^{-30} */
+        double h0 = fmin(sqrt(d / r.lam[h]) / 16.0, r.h0[h]);
+        *sum += graded_integral(&r.p[h], lattice_weight, &q, h0, vmax) / (2.0 * M_PI);
+    }
+    if (r.convected)
+        *sum += convected_sum(g, P, stagger, r.nb, N0, phase);
+    return DT_OK;
+}
+
+/* The prepared sum: a phase-independent graded rule fine enough for every
+ * phase whose peak width sqrt(d/lam) is at least 16 hmin; closer to a
+ * resonance the adaptive dt_upwash_lattice is used. */
+enum { TAIL_HMIN_DIV = 64 };
+
+dt_status dt_upwash_tail_init(dt_upwash_tail *t, const dt_kg *g, double P, double stagger,
+                              double b, int N0)
+{
+    memset(t, 0, sizeof *t);
+    t->g = *g;
+    t->P = P;
+    t->stagger = stagger;
+    t->b = b;
+    t->N0 = N0;
+    ray_geometry r;
+    dt_status st = ray_setup(g, P, stagger, b, N0, &r);
+    if (st != DT_OK)
+        return st;
+    t->nb = r.nb;
+    t->convected = r.convected;
+    for (int h = 0; h < 2; h++) {
+        double hmin = r.h0[h] / TAIL_HMIN_DIV;
+        double vmax = sqrt(30.0 / (r.nb * r.lam[h])) + sqrt(2.0 / r.lam[h]);
+        t->wmin[h] = 16.0 * hmin;
+        t->lam[h] = r.lam[h];
+        t->theta[h] = r.theta[h];
+        int n = graded_nodes(hmin, vmax, NULL, NULL, 0);
+        double *v = malloc(sizeof(double) * n * 2);
+        t->gw[h] = malloc(sizeof(double complex) * n);
+        t->eL[h] = malloc(sizeof(double complex) * n);
+        t->enb[h] = malloc(sizeof(double complex) * n);
+        if (!v || !t->gw[h] || !t->eL[h] || !t->enb[h]) {
+            free(v);
+            dt_upwash_tail_free(t);
+            return DT_ENOMEM;
+        }
+        graded_nodes(hmin, vmax, v, v + n, n);
+        double complex isz = I * r.p[h].sign * g->mu * r.T * r.p[h].ray;
+        for (int i = 0; i < n; i++) {
+            double complex L = I * r.theta[h] + isz * v[i] * v[i];
+            t->gw[h][i] = v[n + i] * path_gj(&r.p[h], v[i]) / (2.0 * M_PI);
+            t->eL[h][i] = cexp(L);
+            t->enb[h][i] = cexp(r.nb * L);
+        }
+        t->n[h] = n;
+        free(v);
+    }
+    return DT_OK;
+}
+
+dt_status dt_upwash_tail_sum(const dt_upwash_tail *t, double phase, double complex *sum)
+{
+    for (int h = 0; h < 2; h++) {
+        double d = cabs(1.0 - cexp(I * (t->theta[h] - phase)));
+        if (sqrt(d / t->lam[h]) < t->wmin[h])   /* too near a resonance for the fixed rule */
+            return dt_upwash_lattice(&t->g, t->P, t->stagger, t->b, t->N0, phase, sum);
+    }
+    double complex e = cexp(-I * phase), eN = cexp(-I * t->N0 * phase);
+    *sum = 0;
+    for (int h = 0; h < 2; h++) {
+        double complex acc = 0;
+        for (int i = 0; i < t->n[h]; i++)
+            acc += t->gw[h][i] * t->enb[h][i] / (1.0 - t->eL[h][i] * e);
+        *sum += eN * acc;
+    }
+    if (t->convected)
+        *sum += convected_sum(&t->g, t->P, t->stagger, t->nb, t->N0, phase);
+    return DT_OK;
+}
+
+void dt_upwash_tail_free(dt_upwash_tail *t)
+{
+    for (int h = 0; h < 2; h++) {
+        free(t->gw[h]);
+        free(t->eL[h]);
+        free(t->enb[h]);
+        t->gw[h] = t->eL[h] = t->enb[h] = NULL;
+        t->n[h] = 0;
+    }
 }

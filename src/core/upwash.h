@@ -56,4 +56,24 @@ void dt_upwash_far_halves(const dt_kg *g, double X0, double Y, double complex ha
 dt_status dt_upwash_lattice(const dt_kg *g, double P, double stagger, double b, int N0,
                             double phase, double complex *sum);
 
+/* The same sum prepared once per (k, ray) for many phases: the path
+ * integrands, e^{L} and e^{(N0 + b) L} at a fixed graded rule, so that a
+ * phase costs a complex multiply and divide per node.  Phases too near a
+ * resonance for the fixed rule fall back to dt_upwash_lattice. */
+typedef struct {
+    dt_kg g;
+    double P, stagger, b, nb;
+    int N0, convected;
+    int n[2];                          /* nodes of each half */
+    double complex *gw[2], *eL[2], *enb[2];
+    double wmin[2], lam[2], theta[2];
+} dt_upwash_tail;
+
+/* Returns DT_OK, DT_EINVAL (as dt_upwash_lattice) or DT_ENOMEM; the caller
+ * frees with dt_upwash_tail_free (also after a failure). */
+dt_status dt_upwash_tail_init(dt_upwash_tail *t, const dt_kg *g, double P, double stagger,
+                              double b, int N0);
+dt_status dt_upwash_tail_sum(const dt_upwash_tail *t, double phase, double complex *sum);
+void dt_upwash_tail_free(dt_upwash_tail *t);
+
 #endif
