@@ -56,6 +56,8 @@ typedef struct {
     double complex *coef[2];   /* [nu][nterms] expansion coefficients in 1/nu */
     double hmax;            /* panel length for integrals of the far kernel along the chord */
     dt_upwash_tail ut;      /* the far images' LE upwash at the source LE, prepared per k */
+    double *lw;             /* [inner(r)][nodes(s)][nu]: w_j l_l(t_k - x_j), so that the far
+                               block's kernel is a sum over l with no division per phase */
 } pair_op;
 
 typedef struct {
@@ -116,6 +118,7 @@ static void kstate_free(kstate *s)
             free(p->coef[0]);
             free(p->coef[1]);
             dt_upwash_tail_free(&p->ut);
+            free(p->lw);
         }
     }
     free(s->M);
@@ -272,24 +275,24 @@ static void add_integral_row(const dt_chord_grid *g, double lo, double hi, kerne
     add_values_row(g, q, n, v, scale, row);
 }
 
-/* int_t0^t1 e^{-ikt} f(t) dt by 10-point Gauss on panels no longer than hmax
- * (f smooth: the regular kernel, or the far-field lattice sum). */
+/* int_t0^t1 e^{-ikt} f(t) dt by 5-point Gauss on panels no longer than hmax
+ * (f smooth: the regular kernel, or the far-field lattice sum; the callers
+ * integrate between neighbouring quadrature points of a chord grid, so the
+ * panels are short against f's oscillation and 5 points give ~1e-10). */
 static double complex chord_integral(kernel_fn f, const void *ctx, double k, double t0,
                                      double t1, double hmax)
 {
-    static const double x5[5] = { 0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
-                                  0.8650633666889845, 0.9739065285171717 };
-    static const double w5[5] = { 0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-                                  0.1494513499404319, 0.0666713443086881 };
+    static const double x5[3] = { 0.0, 0.5384693101056831, 0.9061798459386640 };
+    static const double w5[3] = { 0.5688888888888889, 0.4786286704993665, 0.2369268850561891 };
     int np = (int)ceil(fabs(t1 - t0) / hmax);
     double complex acc = 0;
     for (int p = 0; p < np; p++) {
         double a = t0 + (t1 - t0) * p / np, b = t0 + (t1 - t0) * (p + 1) / np;
         double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-        for (int i = 0; i < 5; i++)
-            for (int sg = -1; sg <= 1; sg += 2) {
+        for (int i = 0; i < 3; i++)
+            for (int sg = -1; sg <= (i ? 1 : -1); sg += 2) {
                 double t = mid + sg * x5[i] * half;
-                acc += w5[i] * half * cexp(-I * k * t) * f(ctx, t);
+                acc += w5[i] * half * (k != 0.0 ? cexp(-I * k * t) : 1.0) * f(ctx, t);
             }
     }
     return acc;
@@ -559,6 +562,8 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
     return dt_upwash_tail_init(&p->ut, g, P, a->cas.stagger, p->b, p->N0) == DT_OK ? 0 : -1;
 }
 
+static int build_far_weights(kstate *s, int r, int q);   /* with the per-phase assembly */
+
 static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
 {
     kstate_free(s);
@@ -600,7 +605,7 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
     }
     for (int r = 0; r < K; r++)
         for (int q = 0; q < K; q++)
-            if (build_image_ops(s, r, q) || build_tail(a, s, r, q))
+            if (build_image_ops(s, r, q) || build_tail(a, s, r, q) || build_far_weights(s, r, q))
                 goto nomem;
     s->off[0] = 0;
     for (int r = 0; r < K; r++)
@@ -648,6 +653,42 @@ static dt_status tail_kernel(const dt_aero *a, const pair_op *p, double phase,
         }
     }
     return DT_OK;
+}
+
+/* The barycentric Lagrange weights l_l(u) of the Chebyshev points (sum 1). */
+static void cheb_weights(const pair_op *p, double u, double *wl)
+{
+    double den = 0;
+    for (int l = 0; l < p->nu; l++) {
+        double d = u - p->u[l];
+        if (fabs(d) < 1e-14) {
+            for (int m = 0; m < p->nu; m++)
+                wl[m] = m == l;
+            return;
+        }
+        wl[l] = p->ubary[l] / d;
+        den += wl[l];
+    }
+    for (int l = 0; l < p->nu; l++)
+        wl[l] /= den;
+}
+
+/* lw: the far block's interpolation weights at every (inner node, source node). */
+static int build_far_weights(kstate *s, int r, int q)
+{
+    pair_op *p = &s->pr[r][q];
+    const dt_chord_grid *gi = &s->bl[r].ig, *gs = &s->bl[q].g;
+    p->lw = malloc(sizeof(double) * (size_t)gi->n * gs->n * p->nu);
+    if (!p->lw)
+        return -1;
+    for (int k = 0; k < gi->n; k++)
+        for (int j = 0; j < gs->n; j++) {
+            double *wl = p->lw + ((size_t)k * gs->n + j) * p->nu;
+            cheb_weights(p, gi->x[k] - gs->x[j], wl);
+            for (int l = 0; l < p->nu; l++)
+                wl[l] *= gs->w[j];
+        }
+    return 0;
 }
 
 static double complex cheb_eval(const pair_op *p, const double complex *T, double u)
@@ -724,9 +765,13 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 free(Qs);
                 return st;
             }
-            for (int k = 0; k < ni; k++)
-                for (int j = 0; j < ns; j++)
-                    Qs[(size_t)k * ns + j] = bs->g.w[j] * cheb_eval(p, T, bt->ig.x[k] - bs->g.x[j]);
+            const double *lw = p->lw;
+            for (size_t t = 0; t < (size_t)ni * ns; t++, lw += p->nu) {
+                double complex acc = 0;
+                for (int l = 0; l < p->nu; l++)
+                    acc += lw[l] * T[l];
+                Qs[t] = acc;
+            }
             for (int i = 0; i < p->nnear; i++) {
                 const image_op *im = &p->near[i];
                 double complex e = cexp(I * im->m * phase);
