@@ -13,6 +13,8 @@ libdetunecore_la_SOURCES = \
 	plate.c \
 	chordgrid.h \
 	chordgrid.c \
+	bessel.h \
+	bessel.c \
 	kernels.h \
 	kernels.c \
 	lerch.h \

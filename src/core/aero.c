@@ -82,6 +82,8 @@ typedef struct {
     lapack_int *ipiv;
     double last_phase;
     int solved;
+    int nsolves;            /* phases solved at this k: from the second on, the far
+                               block's weights are prepared (pair_op.lw) */
 } kstate;
 
 struct dt_aero {
@@ -559,10 +561,8 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
         }
     p->hmax = 3.0 / (g->k + g->delta + g->mu * gam);
     if (p->hmax > 0.25) p->hmax = 0.25;
-    return dt_upwash_tail_init(&p->ut, g, P, a->cas.stagger, p->b, p->N0) == DT_OK ? 0 : -1;
+    return 0;
 }
-
-static int build_far_weights(kstate *s, int r, int q);   /* with the per-phase assembly */
 
 static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
 {
@@ -605,7 +605,7 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
     }
     for (int r = 0; r < K; r++)
         for (int q = 0; q < K; q++)
-            if (build_image_ops(s, r, q) || build_tail(a, s, r, q) || build_far_weights(s, r, q))
+            if (build_image_ops(s, r, q) || build_tail(a, s, r, q))
                 goto nomem;
     s->off[0] = 0;
     for (int r = 0; r < K; r++)
@@ -628,11 +628,20 @@ nomem:
 /* The far-field lattice sums at one phase: T[l], the regular kernel at the
  * Chebyshev separations, and *cf0, the LE upwash per unit source jump at the
  * source LE. */
-static dt_status tail_kernel(const dt_aero *a, const pair_op *p, double phase,
+static dt_status tail_kernel(const dt_aero *a, const kstate *s, pair_op *p, double phase,
                              double complex *T, double complex *cf0)
 {
     int nterms = a->res.tail_terms;
-    dt_status st = dt_upwash_tail_sum(&p->ut, phase, cf0);
+    /* the LE upwash: adaptive for a k that serves one phase, prepared once
+     * for a k that serves several */
+    dt_status st;
+    if (s->nsolves > 0 && p->ut.n[0] == 0) {
+        st = dt_upwash_tail_init(&p->ut, &s->kg, s->P, a->cas.stagger, p->b, p->N0);
+        if (st != DT_OK)
+            return st;
+    }
+    st = p->ut.n[0] ? dt_upwash_tail_sum(&p->ut, phase, cf0)
+                    : dt_upwash_lattice(&s->kg, s->P, a->cas.stagger, p->b, p->N0, phase, cf0);
     if (st != DT_OK)
         return st;
     for (int l = 0; l < p->nu; l++)
@@ -752,7 +761,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
         const blade_op *bt = &s->bl[r];
         int nt = bt->g.n, ni = bt->ig.n;
         for (int q = 0; q < K; q++) {
-            const pair_op *p = &s->pr[r][q];
+            pair_op *p = &s->pr[r][q];
             const blade_op *bs = &s->bl[q];
             int ns = bs->g.n;
             double complex *Qs = calloc((size_t)ni * ns, sizeof *Qs);
@@ -760,17 +769,30 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             if (!Qs)
                 return DT_ENOMEM;
             double complex cf0;
-            dt_status st = tail_kernel(a, p, phase, T, &cf0);
+            dt_status st = tail_kernel(a, s, p, phase, T, &cf0);
             if (st != DT_OK) {
                 free(Qs);
                 return st;
             }
-            const double *lw = p->lw;
-            for (size_t t = 0; t < (size_t)ni * ns; t++, lw += p->nu) {
-                double complex acc = 0;
-                for (int l = 0; l < p->nu; l++)
-                    acc += lw[l] * T[l];
-                Qs[t] = acc;
+            /* A k that serves one phase interpolates T directly; one that
+             * serves several (a rotor scan) prepares the weights once. */
+            if (!p->lw && s->nsolves > 0 && build_far_weights(s, r, q)) {
+                free(Qs);
+                return DT_ENOMEM;
+            }
+            if (p->lw) {
+                const double *lw = p->lw;
+                for (size_t t = 0; t < (size_t)ni * ns; t++, lw += p->nu) {
+                    double complex acc = 0;
+                    for (int l = 0; l < p->nu; l++)
+                        acc += lw[l] * T[l];
+                    Qs[t] = acc;
+                }
+            } else {
+                for (int k = 0; k < ni; k++)
+                    for (int j = 0; j < ns; j++)
+                        Qs[(size_t)k * ns + j] =
+                            bs->g.w[j] * cheb_eval(p, T, bt->ig.x[k] - bs->g.x[j]);
             }
             for (int i = 0; i < p->nnear; i++) {
                 const image_op *im = &p->near[i];
@@ -828,6 +850,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
         return info > 0 ? DT_ESINGULAR : DT_ELAPACK;
     s->last_phase = phase;
     s->solved = 1;
+    s->nsolves++;
     return DT_OK;
 }
 

@@ -3,6 +3,8 @@
  * cancellation near the Mach line where z -> 0. */
 #include "kernels.h"
 
+#include "bessel.h"
+
 #include <gsl/gsl_sf_bessel.h>
 #include <math.h>
 
@@ -18,14 +20,16 @@ void dt_kg_init(dt_kg *g, double mach, double k)
 
 double complex dt_kernel_k0(const dt_kg *g, double s)
 {
-    return cexp(-I * g->delta * s) * gsl_sf_bessel_J0(g->mu * s);
+    double j0, j1;
+    dt_bessel_j01(g->mu * s, &j0, &j1);
+    return cexp(-I * g->delta * s) * j0;
 }
 
 double complex dt_kernel_b(const dt_kg *g, double Y, double s)
 {
-    double z = g->mu * s;
-    return cexp(-I * g->delta * s) *
-           (-g->mu * gsl_sf_bessel_J1(z) - 0.5 * g->mu * g->mu * Y * gsl_sf_bessel_J0(z));
+    double j0, j1;
+    dt_bessel_j01(g->mu * s, &j0, &j1);
+    return cexp(-I * g->delta * s) * (-g->mu * j1 - 0.5 * g->mu * g->mu * Y * j0);
 }
 
 /* J1(z)/z and J2(z)/z^2.  Below z = 0.5 their Taylor series (error < 1e-13);
@@ -39,7 +43,8 @@ static void j12_scaled(double z, double *j1z, double *j2z2)
         *j2z2 = 0.125 + z2 * (-1.0 / 96 + z2 * (1.0 / 3072 + z2 * (-1.0 / 184320 + z2 / 17694720.0)));
         return;
     }
-    double j0 = gsl_sf_bessel_J0(z), j1 = gsl_sf_bessel_J1(z);
+    double j0, j1;
+    dt_bessel_j01(z, &j0, &j1);
     *j1z = j1 / z;
     *j2z2 = (2.0 * j1 / z - j0) / (z * z);
 }
