@@ -21,6 +21,7 @@ dist_help_DATA = \
 	quit.txt \
 	resonance.txt \
 	save.txt \
+	seed.txt \
 	set.txt \
 	show.txt \
 	sweep.txt \
