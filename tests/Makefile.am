@@ -46,6 +46,7 @@ AM_TESTS_ENVIRONMENT = \
 include $(srcdir)/plot.am
 include $(srcdir)/core-tests.am
 include $(srcdir)/aero.am
+include $(srcdir)/indep.am
 include $(srcdir)/explore.am
 include $(srcdir)/flutter_cli.am
 include $(srcdir)/plotcli.am
