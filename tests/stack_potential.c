@@ -23,8 +23,12 @@
  *     simply there.  Delta phi = 0 at the LE follows.
  *   * Behind every TE the wake: the sides differ by
  *     Delta Phi = Gamma e^{i (delta - k)(x - x_TE)} (zero pressure jump),
- *     Gamma the jump at the TE (extrapolated from the last two nodes), each
- *     side seeing the other through that jump.
+ *     Gamma the jump at the TE, each side seeing the other through that
+ *     jump.  Gamma comes from a least-squares parabola through the last 16
+ *     chord nodes: the diamond lattice is two independent sublattices
+ *     (i + l even, odd), which near the edges carry slightly different
+ *     solutions, and a two-node extrapolation picks up that odd-even ripple
+ *     (it cost 1-2 % in the loads).
  *   * Edges off the lattice: the diamond's half that meets the chord line on
  *     [x - h, x + h] is split in proportion between mirror (blade) and open
  *     line or wake (first order in h).
@@ -40,11 +44,11 @@
  *     extrapolated to eps = 0 gives the same values).
  *   * The free rows beyond the stack are deep enough that nothing reflected
  *     at the edge rows reaches blade 0 before x = 1 (exact, not absorbing).
- * The test uses m = 128, and (4 C(128) - C(64))/3 for 215 < beta < 320.
- * Achieved (Cascade B, k = 1), error relative to the largest coefficient:
- * 2e-3 .. 8e-3 at phases >= 25 deg from a resonance, 0.10 at 330 (5 deg),
- * 0.24 at 210 (0.3 deg); the 1e-3 aim is not reached: the first-order edge
- * treatment leaves a floor of a few 1e-3 that refining m does not remove.
+ * The test uses N = 30, D/h = 128.  Achieved (Cascade B, k = 1), error
+ * relative to the largest coefficient: 0.7e-3 .. 2.4e-3 at the ten phases
+ * >= 25 deg from a resonance (the 1e-3 aim is met at 30 only), 8e-2 at 330
+ * (5 deg: the lattice converges slowly there), 0.25 at 210 (0.3 deg: the
+ * exact coefficients have a cusp there that a finite lattice smooths).
  *
  * Why independent of src/core/aero.c: no integral equation, no kernel or
  * lattice sum, no pressure-jump unknown and no assumed LE strength; a field
@@ -84,6 +88,8 @@ static double Mach = 1.281, stag_deg = 63.4, sol = 1.497, x0_ea = 0.5;
  * the blades' influences, which plain truncation sums badly (the partial
  * sums oscillate with the phases beta + delta SPS +- mu sqrt(SPS^2 - D^2)) */
 static double taper_from = 0.33;
+#define NH 32
+static int te_skip = 16; /* Gamma: least-squares parabola through the last te_skip nodes */
 #define NSTACK 30 /* blades below blade 0 in the test */
 static int stack_alone = 0; /* only blade 0 moves: the phase average */
 static int stack_iso = 0; /* blade 0 alone (debugging) */
@@ -140,6 +146,7 @@ static int stack_solve_off(double beta_deg, int N, int m, double kr, double sig,
     }
     cplx *Gam = calloc((size_t)nb * 2, sizeof(cplx));
     cplx *dprev = calloc((size_t)nb * 2, sizeof(cplx)); /* Delta Phi at the node before */
+    cplx *dhist = calloc((size_t)nb * 2 * NH, sizeof(cplx)); /* the last NH nodes' Delta Phi */
     cplx wcorr = 1 + 0.5 * (mu2h2 - (delta - k) * (delta - k) * h * h);
     /* blade 0's Delta phi samples for the load integrals: (x, value) */
     size_t ns = 0, cap = (size_t)(2 / h) + 16;
@@ -202,11 +209,36 @@ static int stack_solve_off(double beta_deg, int N, int m, double kr, double sig,
             if (xn > xL[b] && inew <= iTl[b]) {
                 for (int mo = 0; mo < 2; mo++) {
                     cplx d = Up[Nx][mo * nl + r] - Lo[Nx][mo * nl + r];
+                    cplx *hist = dhist + ((size_t)b * 2 + mo) * NH;
+                    memmove(hist + 1, hist, sizeof(cplx) * (NH - 1));
+                    hist[0] = d;
                     if (inew == iTl[b]) { /* extrapolate the jump to the TE */
-                        double f = (xL[b] + 1 - xn) / h;
-                        cplx dp = xn - h > xL[b] ? dprev[b * 2 + mo] : 0;
-                        double hp = xn - h > xL[b] ? h : xn - xL[b];
-                        Gam[b * 2 + mo] = d + (d - dp) * (f * h / hp);
+                        /* least-squares parabola through the last te_skip
+                         * nodes (an even number): the lattice's two
+                         * sublattices (i + l even, odd) carry slightly
+                         * different solutions near the edges, and a fit over
+                         * both parities removes that odd-even ripple */
+                        if (te_skip > 0 && inew - te_skip + 1 > 0 && (inew - te_skip + 1) * h + xoff > xL[b]) {
+                            /* quadratic least squares in X = x - x_TE: the
+                             * value at X = 0 (normal equations, Cramer) */
+                            double S0 = 0, S1 = 0, S2 = 0, S3 = 0, S4 = 0;
+                            cplx T0 = 0, T1 = 0, T2 = 0;
+                            for (int q = 0; q < te_skip; q++) {
+                                double X = ((inew - q) * h + xoff - (xL[b] + 1)) / h;
+                                S0 += 1, S1 += X, S2 += X * X, S3 += X * X * X, S4 += X * X * X * X;
+                                T0 += hist[q], T1 += X * hist[q], T2 += X * X * hist[q];
+                            }
+                            double det = S0 * (S2 * S4 - S3 * S3) - S1 * (S1 * S4 - S2 * S3) +
+                                         S2 * (S1 * S3 - S2 * S2);
+                            cplx num = T0 * (S2 * S4 - S3 * S3) - S1 * (T1 * S4 - T2 * S3) +
+                                       S2 * (T1 * S3 - T2 * S2);
+                            Gam[b * 2 + mo] = num / det;
+                        } else {
+                            double f = (xL[b] + 1 - xn) / h;
+                            cplx dp = xn - h > xL[b] ? dprev[b * 2 + mo] : 0;
+                            double hp = xn - h > xL[b] ? h : xn - xL[b];
+                            Gam[b * 2 + mo] = d + (d - dp) * (f * h / hp);
+                        }
                     }
                     dprev[b * 2 + mo] = d;
                     if (b == N && ns < cap) {
@@ -230,6 +262,9 @@ static int stack_solve_off(double beta_deg, int N, int m, double kr, double sig,
         C = Nx;
         Nx = t;
     }
+    if (getenv("STACK_DUMP"))
+        for (size_t q = 0; q < ns; q++)
+            fprintf(stderr, "%.6f %.6f %.6f\n", sx[q], creal(sv[1][q]), cimag(sv[1][q]));
     cplx Iphi[2] = {0, 0}, Ixphi[2] = {0, 0}, dTE[2];
     for (int mo = 0; mo < 2; mo++) {
         for (size_t s2 = 0; s2 + 1 < ns; s2++) {
@@ -243,6 +278,7 @@ static int stack_solve_off(double beta_deg, int N, int m, double kr, double sig,
     free(sv[0]);
     free(sv[1]);
     free(dprev);
+    free(dhist);
     double xte = 1;
     cplx L[2], Mo[2];
     for (int mo = 0; mo < 2; mo++) {
@@ -322,26 +358,12 @@ static double cdiff4(const Coef *a, const Coef *b)
                 fmax(cabs(a->lah - b->lah), cabs(a->laa - b->laa)));
 }
 
-/* one phase for the test: (lattice rows per passage) m = 128, or, on the
- * side between the two resonances (210 < beta < 335 at k = 1, where the
- * lattice converges slowest) Richardson (4 C(128) - C(64))/3 */
+/* one phase for the test: D/h = 128; at the resonance (210) and 5 deg from
+ * one (330), where the result is only reported, D/h = 64 */
 static void test_phase(double beta, Coef *c)
 {
-    if (beta > 215 && beta < 320) {
-        Coef a, b;
-        stack_solve(beta, NSTACK, 64, 1.0, &a);
-        stack_solve(beta, NSTACK, 128, 1.0, &b);
-        c->lhh = (4 * b.lhh - a.lhh) / 3;
-        c->lha = (4 * b.lha - a.lha) / 3;
-        c->lah = (4 * b.lah - a.lah) / 3;
-        c->laa = (4 * b.laa - a.laa) / 3;
-    } else if (beta > 200 && beta < 220) {
-        stack_solve(beta, NSTACK, 64, 1.0, c); /* at the resonance: reported only */
-    } else if (beta > 320) {
-        stack_solve(beta, NSTACK, 64, 1.0, c); /* 5 deg from it: reported only */
-    } else {
-        stack_solve(beta, NSTACK, 128, 1.0, c);
-    }
+    int m = beta > 200 && beta < 220 ? 64 : beta > 320 ? 64 : 128;
+    stack_solve(beta, NSTACK, m, 1.0, c);
 }
 
 static double csv_lift_steady(const char *path, double beta, cplx *lift)
@@ -368,6 +390,12 @@ static double csv_lift_steady(const char *path, double beta, cplx *lift)
 
 int main(int argc, char **argv)
 {
+    if (getenv("STACK_TESKIP"))
+        te_skip = atoi(getenv("STACK_TESKIP"));
+    if (getenv("STACK_XI"))
+        stag_deg = atof(getenv("STACK_XI"));
+    if (getenv("STACK_SOL"))
+        sol = atof(getenv("STACK_SOL"));
     stack_iso = getenv("STACK_ISO") != NULL;
     stack_alone = getenv("STACK_ALONE") != NULL;
     if (getenv("STACK_EPS"))
@@ -440,8 +468,8 @@ int main(int argc, char **argv)
     /* 2-3: k -> 0 (k = 1e-4): the pitch lift of the stack against the exact
      * steady ray tracing of steady_cascadeB.csv, which includes the waves
      * from the blades below ahead of each LE (an isolated-LE picture is off
-     * by O(1) there).  0.05: the lattice edges are first order, and at
-     * m = 64 the steady lift is within 0.035 of the exact value. */
+     * by O(1) there).  0.02: the lattice edges are first order, and at
+     * D/h = 64 the steady lift is within ~0.01 of the exact value. */
     for (int t = 0; t < 2; t++) {
         double beta = t == 0 ? 90 : 240;
         cplx lift = 0;
@@ -450,7 +478,7 @@ int main(int argc, char **argv)
         stack_solve(beta, 10, 64, 1e-4, &c);
         /* l_ha = -8 L / (pi k^2) */
         cplx L = -c.lha * M_PI * 1e-8 / 8;
-        ok(have && cabs(L - lift) < 0.05, "k -> 0, beta = %g: pitch lift %.4f%+.4fi vs ray tracing %.4f%+.4fi",
+        ok(have && cabs(L - lift) < 0.02, "k -> 0, beta = %g: pitch lift %.4f%+.4fi vs ray tracing %.4f%+.4fi",
            beta, creal(L), cimag(L), creal(lift), cimag(lift));
     }
     /* 4: the tapered summation has converged: N = 30 and N = 45 (taper
@@ -463,11 +491,11 @@ int main(int argc, char **argv)
         double e = cdiff4(&a, &b) / cmax4(&b);
         ok(e < 1e-3, "beta = 90: stack of 30 vs 45 tapered blades (change %.1e)", e);
     }
-    /* 5-16: the 12 phases against converged Adamczyk-Goldstein.  1e-2 of
+    /* 5-16: the 12 phases against converged Adamczyk-Goldstein.  5e-3 of
      * the largest coefficient at phases >= 20 deg from a resonance: this
-     * solver's lattice error is 2e-3 .. 8e-3 there (first-order edges, see
-     * the header); an LE with the isolated plate's strength, a sign or a
-     * phase error shows as >= 5e-2.  At 330 (5 deg from a resonance, where
+     * solver's lattice error at D/h = 128 is 0.7e-3 .. 2.4e-3 there (first-order
+     * edges, see the header); an LE with the isolated plate's strength, a
+     * sign or a phase error shows as >= 5e-2.  At 330 (5 deg from a resonance, where
      * the lattice converges slowly) and 210 (0.3 deg, where the exact
      * coefficients have a cusp a finite lattice smooths) the error is
      * reported, not tested. */
@@ -478,9 +506,9 @@ int main(int argc, char **argv)
                    ++tap_n, rows[r].beta, err, rows[r].resd);
         else if (rows[r].resd < 20)
             printf("%s %d - beta = %g: error %.2e of the largest coefficient # TODO %.1f deg from a resonance: lattice not converged\n",
-                   err < 1e-2 ? "ok" : "not ok", ++tap_n, rows[r].beta, err, rows[r].resd);
+                   err < 5e-3 ? "ok" : "not ok", ++tap_n, rows[r].beta, err, rows[r].resd);
         else
-            ok(err < 1e-2, "beta = %g (%.1f deg from a resonance): error %.2e of the largest coefficient",
+            ok(err < 5e-3, "beta = %g (%.1f deg from a resonance): error %.2e of the largest coefficient",
                rows[r].beta, rows[r].resd, err);
     }
     return tap_failed ? 1 : 0;
