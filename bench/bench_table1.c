@@ -7,7 +7,10 @@
  * number of aerodynamic evaluations (loads the solver computed: the cache's
  * misses) and the phase evaluations the searches asked for (the cache's
  * lookups) — for the default krange [0.5, 2] (the target), then for
- * [0.5, 2.5] as examples/table1.dt searches. */
+ * [0.5, 2.5] as examples/table1.dt searches.  Then one rotor answered cold
+ * (a new geometry: fresh solver and cache, one coupled search over the
+ * default krange giving k_f strict and main), tuned and detuned, median of
+ * RUNS (physics.md §5: <= 100 ms tuned, <= 250 ms detuned). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -69,6 +72,49 @@ static int measure(const dt_flutter_opts *o, const char *what)
     return 0;
 }
 
+/* One cold search of Table I's first rotor (x_alpha +0.1) at ratio 0.6 with
+ * detuning eps; print the median of RUNS runs. */
+static int measure_rotor(const dt_flutter_opts *o, double eps)
+{
+    timing t[RUNS];
+    dt_flutter_result res;
+    long misses = 0;
+    for (int i = 0; i < RUNS; i++) {
+        double w0 = wall(), c0 = cpu();
+        t1_part pt = t1_parts[0];
+        pt.eps = eps;
+        dt_aero *a = NULL;
+        dt_aerocache *cache = dt_aerocache_new(0);
+        if (!cache)
+            return 1;
+        dt_flutter_problem p = t1_problem(&pt, cache);
+        p.structure.set[0].gamma_h = p.structure.set[1].gamma_h = 0.6;
+        dt_status st = dt_aero_new(&p.cascade, NULL, &a);
+        if (st == DT_OK)
+            st = dt_aerocache_bind(cache, dt_aero_provider, a, NULL, 0);
+        if (st == DT_OK)
+            st = dt_flutter_search(&p, o, NULL, &res);
+        dt_aerocache_stats cs;
+        dt_aerocache_get_stats(cache, &cs);
+        misses = (long)cs.misses;
+        dt_aerocache_free(cache);
+        dt_aero_free(a);
+        t[i].wall = wall() - w0;
+        t[i].cpu = cpu() - c0;
+        if (st != DT_OK) {
+            fprintf(stderr, "bench_table1: %s\n", dt_strerror(st));
+            return 1;
+        }
+    }
+    qsort(t, RUNS, sizeof *t, cmp);
+    printf("One rotor, cold, %s (x_alpha 0.1, ratio 0.6), k in [%g, %g]: k_f %.5f, k_f,main %.5f\n",
+           eps != 0 ? "detuned eps 0.1" : "tuned", o->klo, o->khi, res.strict.kf, res.main.kf);
+    printf("  wall-clock median of %d runs: %8.4f s   (fastest %.4f, slowest %.4f; target <= %s)\n",
+           RUNS, t[RUNS / 2].wall, t[0].wall, t[RUNS - 1].wall, eps != 0 ? "0.25 s" : "0.1 s");
+    printf("  phase evaluations %ld, loads computed %ld\n", res.evaluations, misses);
+    return 0;
+}
+
 int main(void)
 {
     dt_flutter_opts o;
@@ -77,5 +123,8 @@ int main(void)
         return 1;
     /* examples/table1.dt searches up to 2.5, where every entry has its k_f */
     o.khi = 2.5;
-    return measure(&o, "as examples/table1.dt");
+    if (measure(&o, "as examples/table1.dt"))
+        return 1;
+    dt_flutter_opts_default(&o);
+    return measure_rotor(&o, 0.0) || measure_rotor(&o, 0.1);
 }
