@@ -217,10 +217,15 @@ int cmd_modes(struct dt_session *s, int argc, char **argv)
 
 /* -------------------------------------------------------------- flutter */
 
-/* Why a boundary has no k_f, in words (b->kf is NaN). */
+/* Why a boundary has no k_f, in words (b->kf is NaN).  "Stable everywhere"
+ * only with the search's width guarantee behind it (b->certified). */
 static const char *no_kf_words(const dt_flutter_boundary *b)
 {
-    return b->above ? "unstable up to the top of krange" : "stable everywhere in krange";
+    if (b->above)
+        return "unstable up to the top of krange";
+    return b->certified ? "stable everywhere in krange"
+                        : "no unstable interval found, but the sampling limit was reached "
+                          "(not certified)";
 }
 
 /* The stderr warning for a boundary without k_f. */
@@ -231,9 +236,24 @@ static void warn_no_kf(struct dt_session *s, const char *cmd, const char *which,
     if (b->above)
         dt_warn(s, "%s: no %s in krange [%g, %g]: the rotor is unstable up to the top of "
                    "krange, so k_f lies above %g (raise krange)", cmd, which, lo, hi, hi);
-    else
+    else if (b->certified)
         dt_warn(s, "%s: no %s in krange [%g, %g]: the rotor is stable everywhere in the "
-                   "range (k_f, if any, lies below %g; lower krange)", cmd, which, lo, hi, lo);
+                   "range (no phase has an unstable interval wider than %g in k there; k_f, "
+                   "if any, lies below %g; lower krange)", cmd, which, lo, hi, b->width, lo);
+    else
+        dt_warn(s, "%s: no %s found in krange [%g, %g], but a phase reached the sampling "
+                   "limit before the width-%g guarantee held: an unstable interval may have "
+                   "been missed (help flutter)", cmd, which, lo, hi, b->width);
+}
+
+/* The stderr warning for a search that found intervals but could not
+ * certify the rest of the range. */
+static void warn_uncertified(struct dt_session *s, const char *cmd, const dt_flutter_boundary *b)
+{
+    if (!b->certified && (b->n > 0 && !isnan(b->kf)))
+        dt_warn(s, "%s: a phase reached the sampling limit before the width-%g guarantee "
+                   "held: a higher unstable interval may have been missed (help flutter)",
+                cmd, b->width);
 }
 
 static void interval_table(struct dt_session *s, const dt_flutter_problem *p,
@@ -248,7 +268,8 @@ static void interval_table(struct dt_session *s, const dt_flutter_problem *p,
         if (csv)
             dt_table_row(&t, "gg" "s" "gg" "s", NAN, NAN, "nan", NAN, NAN, "nan");
         else
-            dt_table_row(&t, "sssssss", "-", "-", "-", "-", "-", "-", "stable in krange");
+            dt_table_row(&t, "sssssss", "-", "-", "-", "-", "-", "-",
+                         b->certified ? "stable in krange" : "none found, not certified");
         return;
     }
     for (int i = 0; i < b->n; i++) {
@@ -329,6 +350,7 @@ int cmd_flutter(struct dt_session *s, int argc, char **argv)
                          "acoustic resonance of its phase (help resonance).");
     if (isnan(res.strict.kf))
         warn_no_kf(s, sdof ? "flutter sdof" : "flutter", "k_f", &res.strict);
+    warn_uncertified(s, sdof ? "flutter sdof" : "flutter", &res.strict);
     return 0;
 }
 
@@ -377,9 +399,16 @@ static int run_ratios(struct dt_session *s, const char *cmd, const dt_flutter_pr
     return 0;
 }
 
+/* Why a boundary has no k_f: 1 unstable at the top of krange, 0 stable
+ * everywhere (certified), 2 none found without the guarantee. */
+static int no_kf_reason(const dt_flutter_boundary *b)
+{
+    return b->above ? 1 : b->certified ? 0 : 2;
+}
+
 /* "0.8, 0.9, 1" of the rows whose boundary (sel) has no k_f for reason
- * `above`; returns how many. */
-static int list_no_kf(const ratio_row *rows, int n, int main_boundary, int above, char *buf,
+ * `reason` (no_kf_reason); returns how many. */
+static int list_no_kf(const ratio_row *rows, int n, int main_boundary, int reason, char *buf,
                       size_t len)
 {
     int count = 0;
@@ -387,7 +416,7 @@ static int list_no_kf(const ratio_row *rows, int n, int main_boundary, int above
     for (int i = 0; i < n; i++) {
         const dt_flutter_boundary *b = main_boundary ? &rows[i].coupled.main
                                                      : &rows[i].coupled.strict;
-        if (!isnan(b->kf) || b->above != above)
+        if (!isnan(b->kf) || no_kf_reason(b) != reason)
             continue;
         size_t u = strlen(buf);
         if (u + 40 < len)
@@ -404,17 +433,23 @@ static void warn_rows(struct dt_session *s, const char *cmd, const ratio_row *ro
 {
     double lo = s->p.krange[0], hi = s->p.krange[1];
     for (int mb = 0; mb < 2; mb++)
-        for (int above = 1; above >= 0; above--) {
+        for (int reason = 2; reason >= 0; reason--) {
             char list[400];
-            if (list_no_kf(rows, n, mb, above, list, sizeof list) == 0)
+            if (list_no_kf(rows, n, mb, reason, list, sizeof list) == 0)
                 continue;
-            if (above)
+            if (reason == 2)
+                dt_warn(s, "%s: no %s found in krange [%g, %g] at ratio %s, but a phase "
+                           "reached the sampling limit before the width guarantee held "
+                           "(help flutter)", cmd, mb ? "k_f,main" : "k_f", lo, hi, list);
+            else if (reason == 1)
                 dt_warn(s, "%s: no %s in krange [%g, %g] at ratio %s: unstable up to the top "
                            "of krange (k_f lies above %g)", cmd, mb ? "k_f,main" : "k_f", lo,
                         hi, list, hi);
             else
                 dt_warn(s, "%s: no %s in krange [%g, %g] at ratio %s: stable everywhere in "
-                           "the range", cmd, mb ? "k_f,main" : "k_f", lo, hi, list);
+                           "the range (no phase has an unstable interval wider than %g in k "
+                           "there)", cmd, mb ? "k_f,main" : "k_f", lo, hi, list,
+                        rows[0].coupled.strict.width);
         }
 }
 
@@ -443,7 +478,9 @@ static void sweep_table(struct dt_session *s, const dt_flutter_problem *p, const
         const dt_flutter_boundary *b = &rows[i].coupled.strict, *m = &rows[i].coupled.main;
         const char *note = "";
         if (isnan(b->kf))
-            note = b->above ? "unstable to top of krange" : "stable in krange";
+            note = b->above      ? "unstable to top of krange"
+                   : b->certified ? "stable in krange"
+                                  : "none found, not certified";
         else if (b->kf != m->kf)
             note = "strict != main";
         const char *res = b->n ? (b->iv[0].resonance ? "1" : "0") : "nan";
@@ -777,7 +814,9 @@ int cmd_compare(struct dt_session *s, int argc, char **argv)
             char note[80] = "";
             if (isnan(m->kf))
                 snprintf(note, sizeof note, "%s",
-                         m->above ? "unstable to top of krange" : "stable in krange");
+                         m->above      ? "unstable to top of krange"
+                         : m->certified ? "stable in krange"
+                                        : "none found, not certified");
             else if (b->n && b->iv[0].resonance)
                 snprintf(note, sizeof note, "strict: resonance");
             /* a lower unstable interval is worth knowing when comparing with

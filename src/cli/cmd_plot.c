@@ -446,14 +446,14 @@ typedef struct {
 static void kf_gaps(struct dt_session *s, const char *name, const double *ratio,
                     const dt_flutter_sweep_row *rows, int n, int use_main, int sdof)
 {
-    char list[2][400] = { "", "" };
-    int count[2] = { 0, 0 };
+    char list[3][400] = { "", "", "" };
+    int count[3] = { 0, 0, 0 };
     for (int i = 0; i < (sdof ? 1 : n); i++) {
         const dt_flutter_result *r = sdof ? &rows[i].sdof : &rows[i].coupled;
         const dt_flutter_boundary *b = use_main ? &r->main : &r->strict;
         if (!isnan(b->kf))
             continue;
-        int w = b->above ? 0 : 1;
+        int w = b->above ? 0 : b->certified ? 1 : 2;
         size_t o = strlen(list[w]);
         if (o < sizeof list[w] - 24)
             snprintf(list[w] + o, sizeof list[w] - o, "%s%g", count[w] ? ", " : " at ω_h/ω_α = ",
@@ -461,7 +461,7 @@ static void kf_gaps(struct dt_session *s, const char *name, const double *ratio,
         count[w]++;
     }
     if (sdof)
-        list[0][0] = list[1][0] = '\0';   /* the SDOF model has no ratio */
+        list[0][0] = list[1][0] = list[2][0] = '\0';   /* the SDOF model has no ratio */
     if (count[0])
         dt_warn(s, "plot kf: %s: no k_f%s: still unstable at the top of krange (k = %g); the "
                 "curve breaks there (widen krange)", name, list[0], s->p.krange[1]);
@@ -469,6 +469,10 @@ static void kf_gaps(struct dt_session *s, const char *name, const double *ratio,
         dt_warn(s, "plot kf: %s: no k_f%s: stable throughout krange [%g, %g]; the curve breaks "
                 "there (flutter, if any, sets in below k = %g: lower krange)", name, list[1],
                 s->p.krange[0], s->p.krange[1], s->p.krange[0]);
+    if (count[2])
+        dt_warn(s, "plot kf: %s: no k_f found%s in krange [%g, %g], but the sampling limit was "
+                "reached before the search's width guarantee held; the curve breaks there "
+                "(help flutter)", name, list[2], s->p.krange[0], s->p.krange[1]);
 }
 
 /* Sweep the session's rotor with its detuning replaced by eps. */

@@ -53,6 +53,7 @@ void dt_flutter_opts_default(dt_flutter_opts *o)
     o->reswidth = 0.02;
     o->resnpts = 8;
     o->resonances = 1;
+    o->kwidth = 0.002;
 }
 
 static dt_status refuse(char *msg, unsigned long len, dt_status s, const char *text)
@@ -94,6 +95,9 @@ dt_status dt_flutter_check(const dt_flutter_problem *p, const dt_flutter_opts *o
             return refuse(msg, len, DT_EINVAL, "kstep must be > 0 and give at most 1e6 points");
         if (!(o->ktol > 0 && o->ktol < o->khi - o->klo))
             return refuse(msg, len, DT_EINVAL, "ktol must be > 0 and smaller than the range");
+        if (!(isfinite(o->kwidth) && o->kwidth > 0 && o->kwidth < o->khi - o->klo))
+            return refuse(msg, len, DT_EINVAL,
+                          "kwidth must be > 0 and smaller than the range");
         if (!(isfinite(o->resband) && o->resband >= 0))
             return refuse(msg, len, DT_EINVAL, "resband must be >= 0");
         if (!(isfinite(o->reswidth) && o->reswidth >= 0) || o->resnpts < 0 || o->resnpts > 1000)
@@ -207,6 +211,9 @@ typedef struct {
     double k, g;            /* g: least damping over the phase's modes */
     int type;
     double complex omega;   /* of the least-stable mode */
+    int nm;                 /* the phase's modes, sorted by Re(omega): */
+    double md[4];           /* their damping */
+    double complex mw[4];   /* their omega/omega0 */
 } sample;
 
 typedef struct {
@@ -233,6 +240,8 @@ typedef struct {
     band *b;
     int ns;
     sample *s;              /* in-range samples, ascending */
+    int certified;          /* 1: no unstable interval wider than kwidth can lie
+                               between two stable samples (ADAPT_*) */
     double *gm;             /* smoothed curve at the samples */
     int *segband;           /* band of segment i, or -1 */
     int nc;
@@ -261,6 +270,11 @@ static dt_status eval(search_ctx *S, int r, double k, sample *out)
     out->g = m[i].damping;
     out->type = m[i].type;
     out->omega = m[i].omega;
+    out->nm = n;
+    for (int j = 0; j < n; j++) {
+        out->md[j] = m[j].damping;
+        out->mw[j] = m[j].omega;
+    }
     return DT_OK;
 }
 
@@ -285,6 +299,36 @@ static void phase_free(phase_data *d)
     free(d->c);
 }
 
+/* 1 when a resonance of d lies in (a, b). */
+static int holds_resonance(const phase_data *d, double a, double b)
+{
+    for (int i = 0; i < d->nres; i++)
+        if (d->res[i] > a && d->res[i] < b)
+            return 1;
+    return 0;
+}
+
+int dt_flutter_base_grid(const dt_flutter_opts *o, double *k, int max)
+{
+    double edge = 1e-6 * o->kstep;
+    double j0 = floor(o->klo / o->kstep) + 1, j1 = ceil(o->khi / o->kstep) - 1;
+    int n = 0;
+    if (k && n < max)
+        k[n] = o->klo;
+    n++;
+    for (double j = j0; j <= j1; j++) {
+        double x = j * o->kstep;
+        if (x - o->klo <= edge || o->khi - x <= edge)
+            continue;
+        if (k && n < max)
+            k[n] = x;
+        n++;
+    }
+    if (k && n < max)
+        k[n] = o->khi;
+    return n + 1;
+}
+
 /* A k to sample: from the base grid (its index) or phase-specific (-1). */
 typedef struct {
     double k;
@@ -299,10 +343,9 @@ static int cmp_point(const void *a, const void *b)
     return (x->base < y->base) - (x->base > y->base);
 }
 
-/* Stage 1 for phase r: resonances, bands, the phase's own samples and their
- * evaluation; base[0 .. nbase1-1] are the phase's base-grid evaluations. */
-static dt_status phase_sample(search_ctx *S, int r, const sample *base, int nbase1,
-                              phase_data *d)
+/* Stage 1a for phase r: its resonance k's near the range and the bands
+ * around them, merged where they overlap (the lower edge kept positive). */
+static dt_status phase_bands(search_ctx *S, int r, phase_data *d)
 {
     const dt_flutter_opts *o = S->o;
     const dt_flutter_problem *p = S->p;
@@ -320,8 +363,6 @@ static dt_status phase_sample(search_ctx *S, int r, const sample *base, int nbas
     for (int i = 0; i < n; i++)
         if (d->res[i] >= o->klo - reach)
             d->res[d->nres++] = d->res[i];
-
-    /* bands, merged where they overlap; the lower edge is kept positive */
     d->b = malloc((size_t)(d->nres > 0 ? d->nres : 1) * sizeof *d->b);
     if (!d->b)
         return DT_ENOMEM;
@@ -337,26 +378,35 @@ static dt_status phase_sample(search_ctx *S, int r, const sample *base, int nbas
             else
                 d->b[d->nb++] = (band){ .lo = lo, .hi = hi };
         }
+    return DT_OK;
+}
 
-    size_t cap = (size_t)nbase1 + (size_t)d->nres * (2 * (size_t)o->resnpts + 2) +
-                 2 * (size_t)d->nb;
+/* Stage 1b for phase r: the initial samples — the base grid (base[0 ..
+ * nbase-1], already evaluated), the two points RES_EPS either side of every
+ * resonance (so no segment straddles one by more than 2 RES_EPS), the dense
+ * points around it, and the band edges. */
+static dt_status phase_initial(search_ctx *S, int r, const sample *base, int nbase,
+                               phase_data *d)
+{
+    const dt_flutter_opts *o = S->o;
+    int dense = o->resnpts > 0 && o->reswidth > 0 ? o->resnpts : 0;
+    size_t cap = (size_t)nbase + (size_t)d->nres * (2 * (size_t)dense + 2) + 2 * (size_t)d->nb;
     point *k = malloc(cap * sizeof *k);
     if (!k)
         return DT_ENOMEM;
     size_t nk = 0;
-    for (int i = 0; i < nbase1; i++)
+    for (int i = 0; i < nbase; i++)
         k[nk++] = (point){ base[i].k, i };
-    if (o->resnpts > 0 && o->reswidth > 0)
-        for (int i = 0; i < d->nres; i++) {
-            double kr = d->res[i];
-            k[nk++] = (point){ kr - RES_EPS, -1 };
-            k[nk++] = (point){ kr + RES_EPS, -1 };
-            for (int j = 1; j <= o->resnpts; j++) {
-                double t = (double)j / o->resnpts;
-                k[nk++] = (point){ kr - o->reswidth * t * t, -1 };
-                k[nk++] = (point){ kr + o->reswidth * t * t, -1 };
-            }
+    for (int i = 0; i < d->nres; i++) {
+        double kr = d->res[i];
+        k[nk++] = (point){ kr - RES_EPS, -1 };
+        k[nk++] = (point){ kr + RES_EPS, -1 };
+        for (int j = 1; j <= dense; j++) {
+            double t = (double)j / dense;
+            k[nk++] = (point){ kr - o->reswidth * t * t, -1 };
+            k[nk++] = (point){ kr + o->reswidth * t * t, -1 };
         }
+    }
     for (int i = 0; i < d->nb; i++) {
         k[nk++] = (point){ d->b[i].lo, -1 };
         k[nk++] = (point){ d->b[i].hi, -1 };
@@ -371,11 +421,8 @@ static dt_status phase_sample(search_ctx *S, int r, const sample *base, int nbas
         k[m++] = k[i];
     }
     d->ns = (int)m;
-    d->s = malloc(m * sizeof *d->s);
-    d->gm = malloc(m * sizeof *d->gm);
-    d->segband = malloc(m * sizeof *d->segband);
-    d->c = malloc(2 * m * sizeof *d->c);
-    if (!d->s || !d->gm || !d->segband || !d->c) {
+    d->s = malloc((m > 0 ? m : 1) * sizeof *d->s);
+    if (!d->s) {
         free(k);
         return DT_ENOMEM;
     }
@@ -387,10 +434,164 @@ static dt_status phase_sample(search_ctx *S, int r, const sample *base, int nbas
             st = eval(S, r, k[i].k, &d->s[i]);
     }
     free(k);
-    if (st != DT_OK)
-        return st;
+    return st;
+}
 
-    /* band edges: the samples themselves when in range, else evaluated */
+/* ------------------------------------------- stage 1c: adaptive sampling
+ *
+ * The guarantee: no unstable interval of a phase wider than w = kwidth lies
+ * between two neighbouring samples at which every mode of the phase is
+ * stable.  A segment [a, b] of length h is accepted when h <= w (an interval
+ * wider than w would contain a sample), or when for every mode m, with L_m a
+ * bound on |d g_m / dk| over [a, b],
+ *     g_m(a) + g_m(b) >= L_m (h - w / n_modes):
+ * g_m >= max(g_m(a) - L_m (k - a), g_m(b) - L_m (b - k)) then confines the
+ * mode's negative set to an interval of width <= w / n_modes, and the
+ * phase's (the union over its modes) to width <= w.  L_m is estimated as
+ * ADAPT_SAFETY times the largest |slope| of mode m over this segment and its
+ * neighbours on the same side of every resonance (modes followed from sample
+ * to sample by their omega).  Segments failing the test are halved, and the
+ * test repeated, until all pass or the phase holds ADAPT_MAXSAMPLES samples
+ * (then the phase is not certified).  No segment straddles a resonance but
+ * the one of width 2 RES_EPS between its two bracketing points, so the
+ * square-root cusps are refined in k and never crossed by a slope. */
+#define ADAPT_SAFETY 2.0
+enum { ADAPT_MAXSAMPLES = 4000 };
+
+/* perm[j]: the mode of b that continues mode j of a — the assignment with
+ * the least total |delta omega| (at most 4 modes: 24 candidates). */
+static void match_modes(const sample *a, const sample *b, int *perm)
+{
+    int n = a->nm < b->nm ? a->nm : b->nm;
+    double best = INFINITY;
+    int q[4];
+    for (int i = 0; i < n; i++)
+        perm[i] = i;
+    for (int c = 0; c < 256; c++) {
+        int used = 0, ok = 1;
+        for (int j = 0, x = c; j < 4; j++, x /= 4) {
+            q[j] = x % 4;
+            if (j < n && (q[j] >= n || (used & (1 << q[j])))) {
+                ok = 0;
+                break;
+            }
+            if (j < n)
+                used |= 1 << q[j];
+            else if (q[j] != 0)
+                ok = 0;
+        }
+        if (!ok)
+            continue;
+        double cost = 0;
+        for (int j = 0; j < n; j++)
+            cost += cabs(a->mw[j] - b->mw[q[j]]);
+        if (cost < best) {
+            best = cost;
+            memcpy(perm, q, (size_t)n * sizeof *perm);
+        }
+    }
+}
+
+/* Segment i's mode continuation perm[4 i ..] and the modes' slopes
+ * slope[4 i + j] (mode j of sample i); zero slopes for a segment that holds a
+ * resonance (it must not inform its neighbours). */
+static void segment_slopes(const phase_data *d, int i, int *perm, double *slope)
+{
+    const sample *a = &d->s[i], *b = &d->s[i + 1];
+    match_modes(a, b, perm);
+    int res = holds_resonance(d, a->k, b->k);
+    for (int j = 0; j < a->nm; j++)
+        slope[j] = res ? 0 : fabs(b->md[perm[j]] - a->md[j]) / (b->k - a->k);
+}
+
+/* 1 when segment i passes the test above (perm, slope: of every segment). */
+static int segment_certified(const phase_data *d, int i, double w, const int *perm,
+                             const double *slope)
+{
+    const sample *a = &d->s[i], *b = &d->s[i + 1];
+    double h = b->k - a->k;
+    if (h <= w || unstable(a->g) || unstable(b->g))
+        return 1;   /* short, or a bracket / unstable segment: refined later */
+    int nm = a->nm;
+    for (int j = 0; j < nm; j++) {
+        double L = slope[4 * i + j];
+        if (i > 0)   /* the mode of sample i - 1 that continues into mode j */
+            for (int q = 0; q < nm; q++)
+                if (perm[4 * (i - 1) + q] == j)
+                    L = fmax(L, slope[4 * (i - 1) + q]);
+        if (i + 2 < d->ns)
+            L = fmax(L, slope[4 * (i + 1) + perm[4 * i + j]]);
+        double ga = a->md[j], gb = b->md[perm[4 * i + j]];
+        if (ga + gb < ADAPT_SAFETY * L * (h - w / nm))
+            return 0;
+    }
+    return 1;
+}
+
+/* Halve every segment of phase r that fails the test, until none does. */
+static dt_status phase_adapt(search_ctx *S, int r, phase_data *d)
+{
+    d->certified = 1;
+    double w = S->o->kwidth;
+    for (;;) {
+        int nseg = d->ns - 1;
+        if (nseg < 1)
+            return DT_OK;
+        int *perm = malloc((size_t)nseg * 4 * sizeof *perm);
+        double *slope = malloc((size_t)nseg * 4 * sizeof *slope);
+        int *split = malloc((size_t)nseg * sizeof *split);
+        if (!perm || !slope || !split) {
+            free(perm);
+            free(slope);
+            free(split);
+            return DT_ENOMEM;
+        }
+        for (int i = 0; i < nseg; i++)
+            segment_slopes(d, i, perm + 4 * i, slope + 4 * i);
+        int nnew = 0;
+        for (int i = 0; i < nseg; i++) {
+            split[i] = !segment_certified(d, i, w, perm, slope);
+            nnew += split[i];
+        }
+        free(perm);
+        free(slope);
+        if (nnew == 0 || d->ns + nnew > ADAPT_MAXSAMPLES) {
+            d->certified = nnew == 0;
+            free(split);
+            return DT_OK;
+        }
+        sample *ns = malloc((size_t)(d->ns + nnew) * sizeof *ns);
+        if (!ns) {
+            free(split);
+            return DT_ENOMEM;
+        }
+        int m = 0;
+        dt_status st = DT_OK;
+        for (int i = 0; i < d->ns && st == DT_OK; i++) {
+            ns[m++] = d->s[i];
+            if (i < nseg && split[i])
+                st = eval(S, r, 0.5 * (d->s[i].k + d->s[i + 1].k), &ns[m++]);
+        }
+        free(split);
+        free(d->s);
+        d->s = ns;
+        d->ns = m;
+        if (st != DT_OK)
+            return st;
+    }
+}
+
+/* Stage 1d for phase r: the band edges (the samples themselves when in
+ * range, else evaluated), the smoothed curve and each segment's band. */
+static dt_status phase_smooth(search_ctx *S, int r, phase_data *d)
+{
+    size_t m = d->ns > 0 ? (size_t)d->ns : 1;
+    d->gm = malloc(m * sizeof *d->gm);
+    d->segband = malloc(m * sizeof *d->segband);
+    d->c = malloc(2 * m * sizeof *d->c);
+    if (!d->gm || !d->segband || !d->c)
+        return DT_ENOMEM;
+    dt_status st = DT_OK;
     for (int i = 0; i < d->nb && st == DT_OK; i++) {
         band *b = &d->b[i];
         sample *e[2] = { &b->elo, &b->ehi };
@@ -409,8 +610,6 @@ static dt_status phase_sample(search_ctx *S, int r, const sample *base, int nbas
     }
     if (st != DT_OK)
         return st;
-
-    /* the smoothed curve and each segment's band */
     for (int i = 0; i < d->ns; i++) {
         d->gm[i] = d->s[i].g;
         for (int j = 0; j < d->nb; j++)
@@ -425,6 +624,20 @@ static dt_status phase_sample(search_ctx *S, int r, const sample *base, int nbas
                 d->segband[i] = j;
     }
     return DT_OK;
+}
+
+/* Stage 1 for phase r (base[0 .. nbase-1]: its base-grid evaluations). */
+static dt_status phase_sample(search_ctx *S, int r, const sample *base, int nbase,
+                              phase_data *d)
+{
+    dt_status st = phase_bands(S, r, d);
+    if (st == DT_OK)
+        st = phase_initial(S, r, base, nbase, d);
+    if (st == DT_OK)
+        st = phase_adapt(S, r, d);
+    if (st == DT_OK)
+        st = phase_smooth(S, r, d);
+    return st;
 }
 
 /* 1 when curve cu of phase d is negative at every sample from the last one at
@@ -499,15 +712,6 @@ static double lagrange(const double *xs, const double *ys, int n, double x)
         v += l;
     }
     return v;
-}
-
-/* 1 when a resonance of d lies in (a, b). */
-static int holds_resonance(const phase_data *d, double a, double b)
-{
-    for (int i = 0; i < d->nres; i++)
-        if (d->res[i] > a && d->res[i] < b)
-            return 1;
-    return 0;
 }
 
 /* Predicted crossing in segment i from a cubic (or lower) through up to four
@@ -747,10 +951,87 @@ static dt_status build_boundary(search_ctx *S, phase_data *d, int np, int cu,
 
 static void empty_boundary(dt_flutter_boundary *B)
 {
+    B->certified = 0;
+    B->width = NAN;
     B->n = 0;
     B->n_found = 0;
     B->kf = NAN;
     B->above = 0;
+}
+
+/* Stage 1: the base grid k by k over all phases (a solver that keeps the
+ * work depending on k alone then builds it once per k), then each phase's
+ * own points and its adaptive sampling. */
+static dt_status search_sample(search_ctx *S, phase_data *d, int np)
+{
+    int nb = dt_flutter_base_grid(S->o, NULL, 0);
+    double *kb = malloc((size_t)nb * sizeof *kb);
+    sample *base = malloc((size_t)np * nb * sizeof *base);
+    if (!kb || !base) {
+        free(kb);
+        free(base);
+        return DT_ENOMEM;
+    }
+    dt_flutter_base_grid(S->o, kb, nb);
+    dt_status st = DT_OK;
+    for (int i = 0; i < nb && st == DT_OK; i++) {
+        for (int r = 0; r < np && st == DT_OK; r++)
+            st = eval(S, r, kb[i], &base[(size_t)r * nb + i]);
+        progress(S->h, 0.5 * (i + 1) / nb);
+    }
+    for (int r = 0; r < np && st == DT_OK; r++) {
+        st = phase_sample(S, r, base + (size_t)r * nb, nb, &d[r]);
+        progress(S->h, 0.5 + 0.3 * (r + 1) / np);
+    }
+    free(kb);
+    free(base);
+    return st;
+}
+
+/* Stage 2: brackets, and which of them can hold a union edge. */
+static void search_brackets(phase_data *d, int np)
+{
+    for (int r = 0; r < np; r++)
+        phase_brackets(&d[r]);
+    for (int r = 0; r < np; r++)
+        for (int j = 0; j < d[r].nc; j++) {
+            crossing *c = &d[r].c[j];
+            if (!c->refine)
+                continue;
+            double a = d[r].s[c->seg].k, b = d[r].s[c->seg + 1].k;
+            for (int q = 0; q < np; q++)
+                if (q != r && covers(&d[q], c->curve, a, b)) {
+                    c->refine = 0;
+                    break;
+                }
+        }
+}
+
+/* Stage 3: refine (strict and smoothed share a segment's refinement). */
+static dt_status search_refine(search_ctx *S, phase_data *d, int np)
+{
+    dt_status st = DT_OK;
+    for (int r = 0; r < np && st == DT_OK; r++) {
+        phase_data *q = &d[r];
+        for (int j = 0; j < q->nc && st == DT_OK; j++) {
+            crossing *c = &q->c[j];
+            if (!c->refine)
+                continue;
+            int shared = -1;
+            for (int m = 0; m < q->nc; m++)
+                if (m != j && q->c[m].seg == c->seg && !q->c[m].inband && q->c[m].refine == 2)
+                    shared = m;
+            if (shared >= 0) {
+                c->k = q->c[shared].k;
+                c->unstable = q->c[shared].unstable;
+            } else {
+                st = refine(S, r, q, c->seg, &c->k, &c->unstable);
+            }
+            c->refine = 2;   /* refined */
+        }
+        progress(S->h, 0.8 + 0.2 * (r + 1) / np);
+    }
+    return st;
 }
 
 dt_status dt_flutter_search(const dt_flutter_problem *p, const dt_flutter_opts *o,
@@ -773,75 +1054,20 @@ dt_status dt_flutter_search(const dt_flutter_problem *p, const dt_flutter_opts *
     if (!d)
         return DT_ENOMEM;
     search_ctx S = { p, o, h, 0 };
-
-    /* stage 1: the base grid k by k over all phases (a solver that keeps the
-     * work depending on k alone then builds it once per k), then each phase's
-     * own points */
-    int nbase = (int)ceil((o->khi - o->klo) / o->kstep - 1e-9);
-    if (nbase < 1)
-        nbase = 1;
-    int nb1 = nbase + 1;
-    sample *base = malloc((size_t)np * nb1 * sizeof *base);
-    if (!base) {
-        free(d);
-        return DT_ENOMEM;
-    }
-    for (int i = 0; i < nb1 && st == DT_OK; i++) {
-        double k = i == nbase ? o->khi : o->klo + (o->khi - o->klo) * i / nbase;
-        for (int r = 0; r < np && st == DT_OK; r++)
-            st = eval(&S, r, k, &base[(size_t)r * nb1 + i]);
-        progress(h, 0.6 * (i + 1) / nb1);
-    }
-    for (int r = 0; r < np && st == DT_OK; r++) {
-        st = phase_sample(&S, r, base + (size_t)r * nb1, nb1, &d[r]);
-        progress(h, 0.6 + 0.2 * (r + 1) / np);
-    }
-    free(base);
-    /* stage 2: brackets, and which of them can hold a union edge */
+    st = search_sample(&S, d, np);
     if (st == DT_OK) {
-        for (int r = 0; r < np; r++)
-            phase_brackets(&d[r]);
-        for (int r = 0; r < np; r++)
-            for (int j = 0; j < d[r].nc; j++) {
-                crossing *c = &d[r].c[j];
-                if (!c->refine)
-                    continue;
-                double a = d[r].s[c->seg].k, b = d[r].s[c->seg + 1].k;
-                for (int q = 0; q < np; q++)
-                    if (q != r && covers(&d[q], c->curve, a, b)) {
-                        c->refine = 0;
-                        break;
-                    }
-            }
+        search_brackets(d, np);
+        st = search_refine(&S, d, np);
     }
-    /* stage 3: refine (strict and smoothed share a segment's refinement) */
-    for (int r = 0; r < np && st == DT_OK; r++) {
-        phase_data *q = &d[r];
-        for (int j = 0; j < q->nc && st == DT_OK; j++) {
-            crossing *c = &q->c[j];
-            if (!c->refine)
-                continue;
-            int shared = -1;
-            for (int m = 0; m < q->nc; m++)
-                if (m != j && q->c[m].seg == c->seg && !q->c[m].inband && q->c[m].refine == 2)
-                    shared = m;
-            if (shared >= 0) {
-                c->k = q->c[shared].k;
-                c->unstable = q->c[shared].unstable;
-            } else {
-                st = refine(&S, r, q, c->seg, &c->k, &c->unstable);
-            }
-            c->refine = 2;   /* refined */
-        }
-        progress(h, 0.8 + 0.2 * (r + 1) / np);
-    }
-    /* stage 4 */
     if (st == DT_OK)
         st = build_boundary(&S, d, np, CUR_STRICT, &out->strict);
     if (st == DT_OK)
         st = build_boundary(&S, d, np, CUR_MAIN, &out->main);
-    for (int r = 0; r < np; r++)
+    int certified = 1;
+    for (int r = 0; r < np; r++) {
+        certified = certified && d[r].certified;
         phase_free(&d[r]);
+    }
     free(d);
     out->evaluations = S.evals;
     if (st != DT_OK) {
@@ -850,6 +1076,8 @@ dt_status dt_flutter_search(const dt_flutter_problem *p, const dt_flutter_opts *
         return st;
     }
     out->complete = 1;
+    out->strict.certified = out->main.certified = certified;
+    out->strict.width = out->main.width = o->kwidth;
     return DT_OK;
 }
 

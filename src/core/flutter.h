@@ -50,6 +50,9 @@ typedef struct {
                            sqrt|k - k_res| where the curves are smooth
                            (default 8; 0: no dense sampling) */
     int resonances;     /* nonzero (default): locate the cascade's resonances */
+    double kwidth;      /* w: the search cannot miss an unstable interval of a
+                           phase wider than w (default 0.002; see
+                           dt_flutter_search) */
 } dt_flutter_opts;
 
 /* Caller hooks for long computations (any member may be NULL). */
@@ -82,6 +85,11 @@ typedef struct {
     double kf;              /* iv[0].k_hi; NaN when there is no interval, or
                                when the highest reaches khi (then above = 1) */
     int above;              /* 1: unstable at khi, k_f lies above the range */
+    int certified;          /* 1: every phase was sampled to the width guarantee
+                               (see dt_flutter_search), so no phase has a missed
+                               unstable interval wider than `width`; 0 when a
+                               phase reached the sample limit first */
+    double width;           /* w of that guarantee (the search's kwidth) */
 } dt_flutter_boundary;
 
 typedef struct {
@@ -140,8 +148,28 @@ dt_status dt_flutter_least_stable(const dt_flutter_problem *p, double k,
 dt_status dt_flutter_locus(const dt_flutter_problem *p, int nk, const double *k,
                            dt_mode *out, int *done, const dt_flutter_hooks *h);
 
+/* The base grid of a search: klo, every multiple of kstep strictly inside
+ * (klo, khi) — anchored at k = 0, so that overlapping ranges share their
+ * grid points —, and khi, ascending.  Writes at most max of them to k (may be
+ * NULL) and returns how many there are. */
+int dt_flutter_base_grid(const dt_flutter_opts *o, double *k, int max);
+
 /* Every unstable interval of k in [o->klo, o->khi] with both boundaries
- * (see dt_flutter_result).  o == NULL: defaults.  Returns DT_OK,
+ * (see dt_flutter_result).  o == NULL: defaults.
+ *
+ * The guarantee (certified = 1 in both boundaries): no phase has an unstable interval
+ * wider than w = o->kwidth that the search misses, provided the slope of
+ * each mode's damping between two samples stays below twice the largest
+ * slope of that mode between the neighbouring samples (on the same side of
+ * every resonance).  Each phase's damping is sampled on the base grid, at
+ * the resonance points, and then adaptively: a segment [a, b] between two
+ * samples where every mode is stable is halved until b - a <= w or, for
+ * every mode m with the slope bound L_m, g_m(a) + g_m(b) >= L_m (b - a -
+ * w / n_modes), which confines any dip of g_m below zero to a width
+ * w / n_modes.  Near a resonance the segments shrink towards its k (the
+ * square-root cusp steepens the slopes), never across it.
+ *
+ * Returns DT_OK,
  * DT_EINVAL/DT_EGEOMETRY for a bad problem, DT_ENOMEM, DT_EINTERRUPT
  * (out->complete = 0) or the provider's or eigensolver's status. */
 dt_status dt_flutter_search(const dt_flutter_problem *p, const dt_flutter_opts *o,

@@ -202,10 +202,7 @@ static void plot_locus(explorer *x)
     const dt_flutter_problem *p = &L->problem[DT_LIVE_COUPLED];
     /* The k_f search's own base grid, so the loads are mostly in the cache. */
     const dt_flutter_opts *o = &L->opts;
-    int nbase = (int)ceil((o->khi - o->klo) / o->kstep - 1e-9);
-    if (nbase < 1)
-        nbase = 1;
-    int nk = nbase + 1, np = L->nphases, nm = L->nmodes;
+    int nk = dt_flutter_base_grid(o, NULL, 0), np = L->nphases, nm = L->nmodes;
     double *k = malloc((size_t)nk * sizeof *k);
     dt_mode *modes = malloc((size_t)nk * np * nm * sizeof *modes);
     dt_plot_locus_point *pt = malloc((size_t)nk * np * nm * sizeof *pt);
@@ -213,8 +210,7 @@ static void plot_locus(explorer *x)
         say(x, 1, "out of memory for the root locus");
         goto done;
     }
-    for (int i = 0; i < nk; i++)
-        k[i] = i == nbase ? o->khi : o->klo + (o->khi - o->klo) * i / nbase;
+    dt_flutter_base_grid(o, k, nk);
     say(x, 0, "computing the root locus over k %g to %g (a key cancels)...", o->klo, o->khi);
     paint(x);
     dt_flutter_hooks h = { stop_for_input, NULL, x };

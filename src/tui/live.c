@@ -51,7 +51,8 @@ static int same_opts(const dt_flutter_opts *a, const dt_flutter_opts *b)
 {
     return a->klo == b->klo && a->khi == b->khi && a->kstep == b->kstep && a->ktol == b->ktol &&
            a->resband == b->resband && a->reswidth == b->reswidth &&
-           a->resnpts == b->resnpts && a->resonances == b->resonances;
+           a->resnpts == b->resnpts && a->resonances == b->resonances &&
+           a->kwidth == b->kwidth;
 }
 
 static int reserve(dt_live *L, int nphases)
