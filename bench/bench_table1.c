@@ -10,9 +10,11 @@
  * [0.5, 2.5] as examples/table1.dt searches.  Then one rotor answered cold
  * (a new geometry: fresh solver and cache, one coupled search over the
  * default krange giving k_f strict and main), tuned and detuned, median of
- * RUNS (physics.md §5: <= 100 ms tuned, <= 250 ms detuned). */
+ * RUNS (physics.md §5: <= 100 ms tuned, <= 250 ms detuned); with the
+ * argument `rotor`, only these. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "../tests/table1.h"
@@ -72,6 +74,12 @@ static int measure(const dt_flutter_opts *o, const char *what)
     return 0;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
 /* One cold search of Table I's first rotor (x_alpha +0.1) at ratio 0.6 with
  * detuning eps; print the median of RUNS runs. */
 static int measure_rotor(const dt_flutter_opts *o, double eps)
@@ -107,18 +115,26 @@ static int measure_rotor(const dt_flutter_opts *o, double eps)
         }
     }
     qsort(t, RUNS, sizeof *t, cmp);
+    double c[RUNS];
+    for (int i = 0; i < RUNS; i++)
+        c[i] = t[i].cpu;
+    qsort(c, RUNS, sizeof *c, cmp_double);
     printf("One rotor, cold, %s (x_alpha 0.1, ratio 0.6), k in [%g, %g]: k_f %.5f, k_f,main %.5f\n",
            eps != 0 ? "detuned eps 0.1" : "tuned", o->klo, o->khi, res.strict.kf, res.main.kf);
     printf("  wall-clock median of %d runs: %8.4f s   (fastest %.4f, slowest %.4f; target <= %s)\n",
            RUNS, t[RUNS / 2].wall, t[0].wall, t[RUNS - 1].wall, eps != 0 ? "0.25 s" : "0.1 s");
+    printf("  CPU time median:              %8.4f s   (fastest %.4f, slowest %.4f)\n", c[RUNS / 2],
+           c[0], c[RUNS - 1]);
     printf("  phase evaluations %ld, loads computed %ld\n", res.evaluations, misses);
     return 0;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     dt_flutter_opts o;
     dt_flutter_opts_default(&o);
+    if (argc > 1 && !strcmp(argv[1], "rotor"))
+        return measure_rotor(&o, 0.0) || measure_rotor(&o, 0.1);
     if (measure(&o, "the default krange; target <= 2 s"))
         return 1;
     /* examples/table1.dt searches up to 2.5, where every entry has its k_f */
