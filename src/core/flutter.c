@@ -2,7 +2,8 @@
  *
  * The search, for each damping model (strict and smoothed) at once:
  *  1. Sample every phase's damping curve g_phi(k) (least damping over the
- *     phase's modes) on a base grid shared by all phases (evaluated k by k,
+ *     phase's modes) on a base grid shared by all phases — the multiples of
+ *     kstep, so that any two ranges share their points — (evaluated k by k,
  *     all phases at each k, so a solver that caches its per-k work profits),
  *     plus, around every
  *     resonance k_res of that phase, points uniform in s = sqrt|k - k_res|
@@ -10,6 +11,9 @@
  *     a + b s + c s^2 on each side (a square-root branch point), so uniform s
  *     resolves the swing and windows only a few thousandths wide; k_res
  *     itself is bracketed by two points 1e-7 away, never interpolated across.
+ *     Then adaptively, per phase and per mode, by the size and slope of the
+ *     damping between samples, until no unstable interval wider than kwidth
+ *     can hide between two stable samples (the test above phase_adapt).
  *  2. The smoothed curve is g outside the bands |k - k_res| <= resband
  *     (overlapping bands merged) and the chord between the band edges inside;
  *     its crossings inside a band are exact (a line), outside they are g's.
@@ -27,7 +31,8 @@
  *     to its top edge (the critical phase) and that phase's growing mode there.
  * Only the base grid, the resonance points and the band edges are evaluated
  * for every structure; they depend on the geometry alone, so a cache in front
- * of the provider makes a sweep pay for them once. */
+ * of the provider makes a sweep pay for them once (the adaptive points depend
+ * on the structure and are new). */
 #include "flutter.h"
 
 #include <float.h>
