@@ -556,6 +556,72 @@ static void test_plate(tap_state *t)
     }
 }
 
+/* A destabilising bump on one phase's loads away from every resonance:
+ * the loads of beta = 60 deg are multiplied by 1 - 3 exp(-((k - k0)/sigma)^2).
+ * It is not physics; it makes an unstable interval of known shape that the
+ * base grid (0.04) alone can miss. */
+typedef struct {
+    dt_loads_fn inner;
+    void *inner_ctx;
+    double phase, k0, sigma;
+} bump_ctx;
+
+static dt_status bump_loads(void *ctx, double k, double phase, int per, dt_blade_loads *out)
+{
+    bump_ctx *b = ctx;
+    dt_status st = b->inner(b->inner_ctx, k, phase, per, out);
+    if (st != DT_OK || fabs(phase - b->phase) > 1e-12)
+        return st;
+    double x = (k - b->k0) / b->sigma;
+    double f = 1 - 3 * exp(-x * x);
+    for (int j = 0; j < 2; j++) {
+        out->lift[0][0][j] *= f;
+        out->moment[0][0][j] *= f;
+    }
+    return DT_OK;
+}
+
+/* Wherever the bump sits within a cell of the base grid, the adaptive
+ * sampling finds its interval (about 1.3 sigma wide), and it is the same
+ * interval whether the range is [1.3, 2] or a small window around it. */
+static void test_adaptive(tap_state *t)
+{
+    static const double sigma[] = { 0.02, 0.04 };
+    int found = 0, same = 0, n = 0;
+    char miss[200] = "";
+    for (int is = 0; is < 2; is++)
+        for (int j = 0; j < 8; j++) {
+            synth_ctx sc;
+            dt_flutter_problem p = rotor(&sc);
+            bump_ctx bc = { synth_loads, &sc, dt_flutter_phase(&p, 1), 1.6 + 0.005 * j,
+                            sigma[is] };
+            p.loads = bump_loads;
+            p.loads_ctx = &bc;
+            dt_flutter_opts o, ow;
+            opts(&o, 1.3, 2.0, 0);
+            ow = o;
+            ow.klo = bc.k0 - 0.13;
+            ow.khi = bc.k0 + 0.17;
+            dt_flutter_result r, rw;
+            dt_flutter_search(&p, &o, NULL, &r);
+            dt_flutter_search(&p, &ow, NULL, &rw);
+            n++;
+            const dt_flutter_interval *iv = r.strict.n ? &r.strict.iv[0] : NULL;
+            int ok = iv && iv->phase_index == 1 && iv->k_lo < bc.k0 && iv->k_hi > bc.k0 &&
+                     r.strict.certified;
+            found += ok;
+            if (!ok) {
+                size_t u = strlen(miss);
+                snprintf(miss + u, sizeof miss - u, " %g/%g", sigma[is], bc.k0);
+            }
+            same += ok && rw.strict.n && fabs(rw.strict.iv[0].k_hi - iv->k_hi) <= 2e-4 &&
+                    fabs(rw.strict.iv[0].k_lo - iv->k_lo) <= 2e-4;
+        }
+    tap_ok(t, found == n, "a bump of width 0.02 or 0.04 anywhere in a base-grid cell: its "
+           "interval is found (%d of %d; missed sigma/k0:%s)", found, n, miss);
+    tap_ok(t, same == n, "... the same interval in a window around it (%d of %d)", same, n);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();   /* the core returns statuses, never aborts */
@@ -569,5 +635,6 @@ int main(void)
     test_cache(&t);
     test_locus(&t);
     test_plate(&t);
+    test_adaptive(&t);
     return tap_done(&t);
 }

@@ -453,14 +453,16 @@ static dt_status phase_initial(search_ctx *S, int r, const sample *base, int nba
  * g_m >= max(g_m(a) - L_m (k - a), g_m(b) - L_m (b - k)) then confines the
  * mode's negative set to an interval of width <= w / n_modes, and the
  * phase's (the union over its modes) to width <= w.  L_m is estimated as
- * ADAPT_SAFETY times the largest |slope| of mode m over this segment and its
- * neighbours on the same side of every resonance (modes followed from sample
- * to sample by their omega).  Segments failing the test are halved, and the
+ * ADAPT_SAFETY times (the largest |slope| of mode m over this segment and
+ * its neighbours on the same side of every resonance + the change of slope
+ * between them per unit k times h): modes are followed from sample to sample
+ * by their omega, and the curvature term catches a dip that bends the
+ * samples' slopes without showing in them.  Segments failing the test are halved, and the
  * test repeated, until all pass or the phase holds ADAPT_MAXSAMPLES samples
  * (then the phase is not certified).  No segment straddles a resonance but
  * the one of width 2 RES_EPS between its two bracketing points, so the
  * square-root cusps are refined in k and never crossed by a slope. */
-#define ADAPT_SAFETY 2.0
+#define ADAPT_SAFETY 4.0
 enum { ADAPT_MAXSAMPLES = 4000 };
 
 /* perm[j]: the mode of b that continues mode j of a — the assignment with
@@ -497,8 +499,8 @@ static void match_modes(const sample *a, const sample *b, int *perm)
     }
 }
 
-/* Segment i's mode continuation perm[4 i ..] and the modes' slopes
- * slope[4 i + j] (mode j of sample i); zero slopes for a segment that holds a
+/* Segment i's mode continuation perm[4 i ..] and the modes' signed slopes
+ * slope[4 i + j] (mode j of sample i); NaN for a segment that holds a
  * resonance (it must not inform its neighbours). */
 static void segment_slopes(const phase_data *d, int i, int *perm, double *slope)
 {
@@ -506,7 +508,32 @@ static void segment_slopes(const phase_data *d, int i, int *perm, double *slope)
     match_modes(a, b, perm);
     int res = holds_resonance(d, a->k, b->k);
     for (int j = 0; j < a->nm; j++)
-        slope[j] = res ? 0 : fabs(b->md[perm[j]] - a->md[j]) / (b->k - a->k);
+        slope[j] = res ? NAN : (b->md[perm[j]] - a->md[j]) / (b->k - a->k);
+}
+
+/* The slope bound L_m of mode j of sample i over segment i: ADAPT_SAFETY
+ * times (the largest |slope| of the mode over the segment and its
+ * neighbours + the largest change of slope per unit k between them times
+ * the segment's length), so that a curve bending between the samples —
+ * a dip narrower than the samples' spacing — raises the bound. */
+static double slope_bound(const phase_data *d, int i, int j, const int *perm, const double *slope)
+{
+    int nm = d->s[i].nm;
+    double h = d->s[i + 1].k - d->s[i].k, si = slope[4 * i + j];
+    double smax = fabs(si), curv = 0;
+    if (i > 0)   /* the mode of sample i - 1 that continues into mode j */
+        for (int q = 0; q < nm; q++)
+            if (perm[4 * (i - 1) + q] == j && !isnan(slope[4 * (i - 1) + q])) {
+                double sp = slope[4 * (i - 1) + q];
+                smax = fmax(smax, fabs(sp));
+                curv = fmax(curv, fabs(si - sp) / (0.5 * (d->s[i + 1].k - d->s[i - 1].k)));
+            }
+    if (i + 2 < d->ns && !isnan(slope[4 * (i + 1) + perm[4 * i + j]])) {
+        double sn = slope[4 * (i + 1) + perm[4 * i + j]];
+        smax = fmax(smax, fabs(sn));
+        curv = fmax(curv, fabs(sn - si) / (0.5 * (d->s[i + 2].k - d->s[i].k)));
+    }
+    return ADAPT_SAFETY * (smax + curv * h);
 }
 
 /* 1 when segment i passes the test above (perm, slope: of every segment). */
@@ -519,15 +546,8 @@ static int segment_certified(const phase_data *d, int i, double w, const int *pe
         return 1;   /* short, or a bracket / unstable segment: refined later */
     int nm = a->nm;
     for (int j = 0; j < nm; j++) {
-        double L = slope[4 * i + j];
-        if (i > 0)   /* the mode of sample i - 1 that continues into mode j */
-            for (int q = 0; q < nm; q++)
-                if (perm[4 * (i - 1) + q] == j)
-                    L = fmax(L, slope[4 * (i - 1) + q]);
-        if (i + 2 < d->ns)
-            L = fmax(L, slope[4 * (i + 1) + perm[4 * i + j]]);
         double ga = a->md[j], gb = b->md[perm[4 * i + j]];
-        if (ga + gb < ADAPT_SAFETY * L * (h - w / nm))
+        if (ga + gb < slope_bound(d, i, j, perm, slope) * (h - w / nm))
             return 0;
     }
     return 1;

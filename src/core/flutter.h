@@ -157,11 +157,12 @@ int dt_flutter_base_grid(const dt_flutter_opts *o, double *k, int max);
 /* Every unstable interval of k in [o->klo, o->khi] with both boundaries
  * (see dt_flutter_result).  o == NULL: defaults.
  *
- * The guarantee (certified = 1 in both boundaries): no phase has an unstable interval
- * wider than w = o->kwidth that the search misses, provided the slope of
- * each mode's damping between two samples stays below twice the largest
- * slope of that mode between the neighbouring samples (on the same side of
- * every resonance).  Each phase's damping is sampled on the base grid, at
+ * The guarantee (certified = 1 in both boundaries): no phase has an
+ * unstable interval wider than w = o->kwidth that the search misses,
+ * provided the slope of each mode's damping between two samples stays below
+ * 4 times (the largest slope of that mode over the segment and its
+ * neighbours, on the same side of every resonance, + their change of slope
+ * per unit k times the segment's length).  Each phase's damping is sampled on the base grid, at
  * the resonance points, and then adaptively: a segment [a, b] between two
  * samples where every mode is stable is halved until b - a <= w or, for
  * every mode m with the slope bound L_m, g_m(a) + g_m(b) >= L_m (b - a -
