@@ -6,6 +6,7 @@
  * out literally.  Newlines and other control characters, and output names
  * starting with '|', are refused with a clear message. */
 #include "plot_testlib.h"
+#include "tap.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -32,9 +33,10 @@ static void fill(char *out, size_t len, int i)
 
 int main(void)
 {
+    tap_plan(55);    /* every test below, fixed: one that drops out fails the plan */
     if (!real_gnuplot()) {
-        tap_skip("no gnuplot on $PATH", "injection tests");
-        return tap_done();
+        tap_skip_rest("gnuplot", "no gnuplot on $PATH", "injection tests");
+        return scratch_done(done_testing());
     }
     unsetenv("DISPLAY");
     unsetenv("WAYLAND_DISPLAY");
@@ -62,10 +64,10 @@ int main(void)
         one.name = text;
         capture_reset(&c);
         dt_plot_status st = dt_plot_kf(p, &s, &one, 1, text, err, sizeof err);
-        tap_ok(st == DT_PLOT_OK && c.text && strstr(c.text, text),
+        ok(st == DT_PLOT_OK && c.text && strstr(c.text, text),
                "attack %d as title/labels/legend: drawn literally%s%s", i + 1,
                st ? ": " : "", st ? err : "");
-        tap_ok(!file_exists(marker), "attack %d as title/labels/legend: nothing ran", i + 1);
+        ok(!file_exists(marker), "attack %d as title/labels/legend: nothing ran", i + 1);
 
         /* as the output file name, in the scratch directory: the marker's
          * path holds slashes, so the name uses a bare "pwned" instead (run
@@ -83,10 +85,10 @@ int main(void)
         int pw = 0, ph = 0;
         char why[256];
         int valid = png_check(out, &pw, &ph, why, sizeof why) == 0;
-        tap_ok(st == DT_PLOT_OK && valid && pw == 320,
+        ok(st == DT_PLOT_OK && valid && pw == 320,
                "attack %d as output file name: the PNG has exactly that name%s%s", i + 1,
                st ? ": " : "", st ? err : "");
-        tap_ok(!file_exists(marker) && !file_exists("pwned"),
+        ok(!file_exists(marker) && !file_exists("pwned"),
                "attack %d as output file name: nothing ran", i + 1);
 
         /* through the data-file driver and `gnuplot FILE.gp` */
@@ -106,9 +108,9 @@ int main(void)
         st = dt_plot_kf(p, &s, &one, 1, text, err, sizeof err);
         int rc = run_gnuplot_script(scratch_dir(), gp);
         valid = png_check(png, &pw, &ph, why, sizeof why) == 0;
-        tap_ok(st == DT_PLOT_OK && rc == 0 && valid,
+        ok(st == DT_PLOT_OK && rc == 0 && valid,
                "attack %d through FILE.gp: gnuplot %s draws it (status %d)", i + 1, gp, rc);
-        tap_ok(!file_exists(marker) && !file_exists("pwned"),
+        ok(!file_exists(marker) && !file_exists("pwned"),
                "attack %d through FILE.gp: nothing ran", i + 1);
         dt_plotter_set_driver(p, DT_PLOT_DRIVER_GNUPLOT);
     }
@@ -121,7 +123,7 @@ int main(void)
     snprintf(pipe_out, sizeof pipe_out, "|touch %s", marker);
     s.output = pipe_out;
     dt_plot_status st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
-    tap_ok(st == DT_PLOT_EINVAL && strstr(err, "'|'") && !file_exists(marker),
+    ok(st == DT_PLOT_EINVAL && strstr(err, "'|'") && !file_exists(marker),
            "output '|touch ...' is refused: %s", err);
 
     static const struct { const char *text, *word; } bad[] = {
@@ -137,7 +139,7 @@ int main(void)
         s.title = bad[i].text;
         capture_reset(&c);
         st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
-        tap_ok(st == DT_PLOT_EINVAL && strstr(err, "title") && strstr(err, bad[i].word) &&
+        ok(st == DT_PLOT_EINVAL && strstr(err, "title") && strstr(err, bad[i].word) &&
                c.outputs == 0, "a title with a %s is refused and nothing is drawn: %s",
                bad[i].word, err);
     }
@@ -146,30 +148,30 @@ int main(void)
     dt_plot_kf_series one = d.kf[0];
     one.name = "name\nunset output";
     st = dt_plot_kf(p, &s, &one, 1, NULL, err, sizeof err);
-    tap_ok(st == DT_PLOT_EINVAL && strstr(err, "series name"), "a legend name with a newline "
+    ok(st == DT_PLOT_EINVAL && strstr(err, "series name"), "a legend name with a newline "
            "is refused: %s", err);
     st = dt_plot_kf(p, &s, d.kf, 3, "note\n!touch x", err, sizeof err);
-    tap_ok(st == DT_PLOT_EINVAL && strstr(err, "note"), "a note with a newline is refused");
+    ok(st == DT_PLOT_EINVAL && strstr(err, "note"), "a note with a newline is refused");
     dt_plot_settings_init(&s);
     s.terminal = DT_TERM_PNG;
     s.output = "fig\n.png";
     st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
-    tap_ok(st == DT_PLOT_EINVAL && strstr(err, "output file name") && !file_exists("fig"),
+    ok(st == DT_PLOT_EINVAL && strstr(err, "output file name") && !file_exists("fig"),
            "an output name with a newline is refused: %s", err);
 
     /* the checks themselves, as the command interpreter would call them */
-    tap_ok(dt_plot_check_text("title", "It's a 'quoted' `title` $x @y", err, sizeof err) == 0,
+    ok(dt_plot_check_text("title", "It's a 'quoted' `title` $x @y", err, sizeof err) == 0,
            "quotes, backquotes, $ and @ are allowed in text (they are quoted)");
-    tap_ok(dt_plot_check_output("./|odd.png", err, sizeof err) == 0,
+    ok(dt_plot_check_output("./|odd.png", err, sizeof err) == 0,
            "./|odd.png names a file and is allowed");
     char big[1100];
     memset(big, 'a', sizeof big - 1);
     big[sizeof big - 1] = '\0';
-    tap_ok(dt_plot_check_text("title", big, err, sizeof err) != 0 && strstr(err, "too long"),
+    ok(dt_plot_check_text("title", big, err, sizeof err) != 0 && strstr(err, "too long"),
            "a 1099-character title is refused as too long");
 
-    tap_ok(!file_exists(marker), "in the end: the marker file %s does not exist", marker);
+    ok(!file_exists(marker), "in the end: the marker file %s does not exist", marker);
     dt_plotter_free(p);
     capture_reset(&c);
-    return tap_done();
+    return scratch_done(done_testing());
 }

@@ -3,6 +3,7 @@
  * pixels are not one colour and whose size is well above a blank image's;
  * and the data-file driver's FILE.gp must redraw the same figure. */
 #include "plot_testlib.h"
+#include "tap.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,28 +63,29 @@ static void check_png(const char *what, const char *path, int w, int h)
     int pw = 0, ph = 0;
     char why[256] = "";
     int valid = png_check(path, &pw, &ph, why, sizeof why) == 0;
-    tap_ok(valid, "%s: valid PNG (signature, chunk CRCs, IHDR ... IEND)%s%s", what,
+    ok(valid, "%s: valid PNG (signature, chunk CRCs, IHDR ... IEND)%s%s", what,
            valid ? "" : ": ", why);
-    tap_ok(pw == w && ph == h, "%s: IHDR says %dx%d, requested %dx%d", what, pw, ph, w, h);
+    ok(pw == w && ph == h, "%s: IHDR says %dx%d, requested %dx%d", what, pw, ph, w, h);
     long blank = blank_png_size(w, h), size = file_size(path);
-    tap_ok(blank > 0 && size > 3 * blank, "%s: %ld bytes, more than 3x a blank image (%ld)",
+    ok(blank > 0 && size > 3 * blank, "%s: %ld bytes, more than 3x a blank image (%ld)",
            what, size, blank);
     double nonbg = 0;
     int colours = 0;
     if (png_content(path, &nonbg, &colours) == 0) {
-        tap_ok(nonbg > 0.02 && colours >= 8,
+        ok(nonbg > 0.02 && colours >= 8,
                "%s: %.1f%% of the pixels are not background, %d colours", what,
                100 * nonbg, colours);
     } else {
-        tap_skip("gnuplot cannot read PNG files here", "%s: pixel content", what);
+        tap_skip(1, "gnuplot", "gnuplot cannot read PNG files here", "%s: pixel content", what);
     }
 }
 
 int main(void)
 {
+    tap_plan(52);    /* every test below, fixed: one that drops out fails the plan */
     if (!real_gnuplot()) {
-        tap_skip("no gnuplot on $PATH", "PNG figures");
-        return tap_done();
+        tap_skip_rest("gnuplot", "no gnuplot on $PATH", "PNG figures");
+        return scratch_done(done_testing());
     }
     sample_data d;
     sample_fill(&d);
@@ -104,9 +106,9 @@ int main(void)
         cap.messages[0] = '\0';
         cap.errors = 0;
         dt_plot_status st = figures[i].draw(p, &s, &d, err, sizeof err);
-        tap_ok(st == DT_PLOT_OK, "%s: drawn as PNG%s%s", figures[i].name,
+        ok(st == DT_PLOT_OK, "%s: drawn as PNG%s%s", figures[i].name,
                st ? ": " : "", st ? err : "");
-        tap_ok(cap.errors == 0 && strstr(cap.messages, "INFO wrote ") != NULL,
+        ok(cap.errors == 0 && strstr(cap.messages, "INFO wrote ") != NULL,
                "%s: no gnuplot errors, and the file is reported", figures[i].name);
         check_png(figures[i].name, out, figures[i].w, figures[i].h);
 
@@ -118,7 +120,7 @@ int main(void)
         int pw = 0, ph = 0;
         char why[256];
         png_check(out, &pw, &ph, why, sizeof why);
-        tap_ok(st == DT_PLOT_OK && pw == figures[i].dw && ph == figures[i].dh,
+        ok(st == DT_PLOT_OK && pw == figures[i].dw && ph == figures[i].dh,
                "%s: default size %dx%d (expected %dx%d)", figures[i].name, pw, ph,
                figures[i].dw, figures[i].dh);
     }
@@ -128,10 +130,10 @@ int main(void)
     double bnonbg = 1;
     int bcolours = 0;
     if (bsize > 0 && png_content(scratch("blank.png"), &bnonbg, &bcolours) == 0)
-        tap_ok(bnonbg == 0 && bcolours == 1, "a blank image reads as one colour "
+        ok(bnonbg == 0 && bcolours == 1, "a blank image reads as one colour "
                "(%.1f%% non-background, %d colours)", 100 * bnonbg, bcolours);
     else
-        tap_skip("gnuplot cannot read PNG files here", "blank image content");
+        tap_skip(1, "gnuplot", "gnuplot cannot read PNG files here", "blank image content");
 
     /* SVG and PDF */
     dt_plot_settings s;
@@ -144,7 +146,7 @@ int main(void)
     s.height = 480;
     dt_plot_status st = fig_kf(p, &s, &d, err, sizeof err);
     char *svg = read_text(out);
-    tap_ok(st == DT_PLOT_OK && svg && strstr(svg, "<svg") &&
+    ok(st == DT_PLOT_OK && svg && strstr(svg, "<svg") &&
            strstr(svg, "width=\"640\"") && strstr(svg, "Critical reduced frequency") &&
            strstr(svg, "tuned, SDOF") && strstr(svg, "</svg>"),
            "kf: SVG with its size, title and legend");
@@ -156,15 +158,15 @@ int main(void)
     st = fig_aero(p, &s, &d, err, sizeof err);
     char *pdf = read_text(out);
     long psize = file_size(out);
-    tap_ok(st == DT_PLOT_OK && pdf && strncmp(pdf, "%PDF-", 5) == 0 && psize > 5000,
+    ok(st == DT_PLOT_OK && pdf && strncmp(pdf, "%PDF-", 5) == 0 && psize > 5000,
            "aero: PDF file (%ld bytes)", psize);
-    tap_ok(pdf && psize > 6 && strstr(pdf + psize - 8, "%%EOF") != NULL,
+    ok(pdf && psize > 6 && strstr(pdf + psize - 8, "%%EOF") != NULL,
            "aero: the PDF is complete (ends with %%%%EOF) when the call returns");
     free(pdf);
 
     /* the data-file driver: FILE.dat + FILE.gp, and gnuplot FILE.gp redraws */
     dt_plotter_set_driver(p, DT_PLOT_DRIVER_DATAFILE);
-    tap_ok(dt_plotter_gnuplot_pid(p) == -1, "switching to the data-file driver stops gnuplot");
+    ok(dt_plotter_gnuplot_pid(p) == -1, "switching to the data-file driver stops gnuplot");
     for (int i = 0; i < NFIG; i++) {
         dt_plot_settings_init(&s);
         s.terminal = DT_TERM_PNG;
@@ -179,18 +181,18 @@ int main(void)
         snprintf(base, sizeof base, "replot-%s", figures[i].name);
         snprintf(dat, sizeof dat, "%s.dat", scratch(base));
         snprintf(gp, sizeof gp, "%s.gp", scratch(base));
-        tap_ok(st == DT_PLOT_OK && file_exists(dat) && file_exists(gp) && !file_exists(out),
+        ok(st == DT_PLOT_OK && file_exists(dat) && file_exists(gp) && !file_exists(out),
                "%s: data-file driver wrote %s.dat and %s.gp and no picture", figures[i].name,
                base, base);
-        tap_ok(strstr(cap.messages, "INFO wrote ") != NULL, "%s: and said so",
+        ok(strstr(cap.messages, "INFO wrote ") != NULL, "%s: and said so",
                figures[i].name);
         snprintf(name, sizeof name, "%s.gp", base);
-        tap_ok(run_gnuplot_script(scratch_dir(), name) == 0, "%s: gnuplot %s runs cleanly",
+        ok(run_gnuplot_script(scratch_dir(), name) == 0, "%s: gnuplot %s runs cleanly",
                figures[i].name, name);
         int pw = 0, ph = 0;
         char why[256];
         int valid = png_check(out, &pw, &ph, why, sizeof why) == 0;
-        tap_ok(valid && pw == figures[i].w && ph == figures[i].h,
+        ok(valid && pw == figures[i].w && ph == figures[i].h,
                "%s: the replot is a valid %dx%d PNG", figures[i].name, pw, ph);
     }
     /* kf.dat: one data set per series, the NaN gap as a blank line */
@@ -198,15 +200,15 @@ int main(void)
     int sets = 0;
     for (const char *c = dat; c && (c = strstr(c, "# index ")); c++)
         sets++;
-    tap_ok(sets == 3, "kf.dat holds 3 data sets (found %d)", sets);
-    tap_ok(dat && !strstr(dat, "NaN") && !strstr(dat, "nan"),
+    ok(sets == 3, "kf.dat holds 3 data sets (found %d)", sets);
+    ok(dat && !strstr(dat, "NaN") && !strstr(dat, "nan"),
            "kf.dat: NaN points are left out, not written");
     const char *third = dat ? strstr(dat, "# index 2") : NULL;
-    tap_ok(third && strstr(third, "\n\n") && strstr(strstr(third, "\n\n"), "1.1"),
+    ok(third && strstr(third, "\n\n") && strstr(strstr(third, "\n\n"), "1.1"),
            "kf.dat: the curve breaks (blank line) at the gap and goes on after it");
     free(dat);
 
     dt_plotter_free(p);
     capture_reset(&cap);
-    return tap_done();
+    return scratch_done(done_testing());
 }

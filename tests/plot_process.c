@@ -6,6 +6,7 @@
  * sent again; gnuplot's own errors are reported; freeing the plotter ends
  * the process. */
 #include "plot_testlib.h"
+#include "tap.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -91,6 +92,7 @@ static int alive(long pid)
 
 int main(void)
 {
+    tap_plan(23);    /* every test below, fixed: one that drops out fails the plan */
     unsetenv("DISPLAY");
     unsetenv("WAYLAND_DISPLAY");
     int fds_before = open_fds();
@@ -113,16 +115,16 @@ int main(void)
     snprintf(gp, sizeof gp, "%s.gp", base);
     char want[2600];
     snprintf(want, sizeof want, "wrote %s and %s", dat, gp);
-    tap_ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "gnuplot not found") && strstr(err, want),
+    ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "gnuplot not found") && strstr(err, want),
            "bogus gnuplot path: status ENOGNUPLOT, message: %s", err);
-    tap_ok(file_exists(dat) && file_exists(gp) && !file_exists(png),
+    ok(file_exists(dat) && file_exists(gp) && !file_exists(png),
            "bogus gnuplot path: FILE.dat and FILE.gp written, no picture");
-    tap_ok(dt_plotter_gnuplot_pid(p) == -1, "bogus gnuplot path: no process");
+    ok(dt_plotter_gnuplot_pid(p) == -1, "bogus gnuplot path: no process");
     if (real_gnuplot()) {
-        tap_ok(run_gnuplot_script(scratch_dir(), "nognuplot.gp") == 0 && file_exists(png),
+        ok(run_gnuplot_script(scratch_dir(), "nognuplot.gp") == 0 && file_exists(png),
                "the user can draw it later with gnuplot nognuplot.gp");
     } else {
-        tap_skip("no gnuplot on $PATH", "replot of the fallback files");
+        tap_skip(1, "gnuplot", "no gnuplot on $PATH", "replot of the fallback files");
     }
     /* a figure without an output file: files named after the figure */
     s.terminal = DT_TERM_DUMB;
@@ -132,7 +134,7 @@ int main(void)
         cwd[0] = '\0';
     if (chdir(scratch_dir()) == 0) {
         st = dt_plot_locus(p, &s, d.locus, d.nlocus, NULL, err, sizeof err);
-        tap_ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "wrote detune-locus.dat and detune-locus.gp")
+        ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "wrote detune-locus.dat and detune-locus.gp")
                && file_exists("detune-locus.dat") && file_exists("detune-locus.gp"),
                "without an output name the files are detune-FIGURE.dat/.gp: %s", err);
         if (chdir(cwd) != 0)
@@ -150,7 +152,7 @@ int main(void)
     s.datafile = base;
     st = dt_plot_pressure(p, &s, &d.pressure, err, sizeof err);
     snprintf(dat, sizeof dat, "%s.dat", base);
-    tap_ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "gnuplot not found") && file_exists(dat),
+    ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "gnuplot not found") && file_exists(dat),
            "no gnuplot on $PATH: ENOGNUPLOT and the data files: %s", err);
     dt_plotter_free(p);
     if (old_path)
@@ -158,8 +160,8 @@ int main(void)
     free(old_path);
 
     if (!real_gnuplot()) {
-        tap_skip("no gnuplot on $PATH", "tests of a running gnuplot");
-        return tap_done();
+        tap_skip_rest("gnuplot", "no gnuplot on $PATH", "tests of a running gnuplot");
+        return scratch_done(done_testing());
     }
 
     /* 3. not a working gnuplot */
@@ -169,7 +171,7 @@ int main(void)
     s.terminal = DT_TERM_DUMB;
     s.datafile = scratch("exit3-fig");
     st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
-    tap_ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "not a working gnuplot") &&
+    ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "not a working gnuplot") &&
            strstr(err, "exited with status 3") && strstr(err, "wrote "),
            "a program that exits at once: %s", err);
     dt_plotter_free(p);
@@ -180,9 +182,9 @@ int main(void)
     double t0 = now();
     st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
     double dt = now() - t0;
-    tap_ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "did not answer within 0.5 s") && dt < 5,
+    ok(st == DT_PLOT_ENOGNUPLOT && strstr(err, "did not answer within 0.5 s") && dt < 5,
            "a program that never answers is given up after %.1f s: %s", dt, err);
-    tap_ok(dt_plotter_gnuplot_pid(p) == -1, "and it is not left running");
+    ok(dt_plotter_gnuplot_pid(p) == -1, "and it is not left running");
     dt_plotter_free(p);
 
     /* 5. a real gnuplot killed between figures: reported and restarted */
@@ -191,7 +193,7 @@ int main(void)
     s.terminal = DT_TERM_DUMB;
     st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
     long pid1 = dt_plotter_gnuplot_pid(p);
-    tap_ok(st == DT_PLOT_OK && pid1 > 0 && alive(pid1), "gnuplot runs (pid %ld)", pid1);
+    ok(st == DT_PLOT_OK && pid1 > 0 && alive(pid1), "gnuplot runs (pid %ld)", pid1);
     kill((pid_t)pid1, SIGKILL);
     struct timespec pause = { 0, 200 * 1000000L };
     nanosleep(&pause, NULL);
@@ -201,8 +203,8 @@ int main(void)
     char killed[128];
     snprintf(killed, sizeof killed, "gnuplot (pid %ld) was killed by signal %d; restarting it",
              pid1, SIGKILL);
-    tap_ok(strstr(c.messages, killed) != NULL, "the dead gnuplot is reported: %s", killed);
-    tap_ok(st == DT_PLOT_OK && pid2 > 0 && pid2 != pid1 && c.outputs == 1,
+    ok(strstr(c.messages, killed) != NULL, "the dead gnuplot is reported: %s", killed);
+    ok(st == DT_PLOT_OK && pid2 > 0 && pid2 != pid1 && c.outputs == 1,
            "a new gnuplot (pid %ld) draws the figure", pid2);
 
     /* killed just before a figure, without a pause: whichever way it is
@@ -211,7 +213,7 @@ int main(void)
     capture_reset(&c);
     st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
     long pid3 = dt_plotter_gnuplot_pid(p);
-    tap_ok(st == DT_PLOT_OK && pid3 > 0 && pid3 != pid2 && c.outputs == 1 &&
+    ok(st == DT_PLOT_OK && pid3 > 0 && pid3 != pid2 && c.outputs == 1 &&
            strstr(c.messages, "restarting"), "killed right before a figure: restarted, drawn");
 
     /* 6. gnuplot's own error: an output file it cannot open */
@@ -220,22 +222,22 @@ int main(void)
     s.output = "/nonexistent-dir/fig.png";
     capture_reset(&c);
     st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
-    tap_ok(st == DT_PLOT_EGNUPLOT && strstr(err, "cannot open file"),
+    ok(st == DT_PLOT_EGNUPLOT && strstr(err, "cannot open file"),
            "gnuplot's error is returned: %s", err);
-    tap_ok(c.errors > 0 && strstr(c.messages, "ERROR gnuplot: "),
+    ok(c.errors > 0 && strstr(c.messages, "ERROR gnuplot: "),
            "and its error lines reach the message callback");
-    tap_ok(c.outputs == 0, "the PNG it then drew to stdout is not passed on as text");
+    ok(c.outputs == 0, "the PNG it then drew to stdout is not passed on as text");
     dt_plot_settings_init(&s);
     s.terminal = DT_TERM_DUMB;
     capture_reset(&c);
     st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
-    tap_ok(st == DT_PLOT_OK && dt_plotter_gnuplot_pid(p) == pid3 && c.outputs == 1 &&
+    ok(st == DT_PLOT_OK && dt_plotter_gnuplot_pid(p) == pid3 && c.outputs == 1 &&
            c.errors == 0, "the same gnuplot goes on with the next figure, no stale errors");
 
     /* 7. freeing the plotter ends gnuplot */
     dt_plotter_free(p);
     nanosleep(&pause, NULL);
-    tap_ok(!alive(pid3) && errno == ESRCH, "dt_plotter_free ends gnuplot (pid %ld is gone)",
+    ok(!alive(pid3) && errno == ESRCH, "dt_plotter_free ends gnuplot (pid %ld is gone)",
            pid3);
 
     /* 8. dies while the figure is being written: a big figure, more than a
@@ -253,7 +255,7 @@ int main(void)
     dt_plot_settings_init(&s);
     s.terminal = DT_TERM_DUMB;
     st = dt_plot_kf(p, &s, &big, 1, NULL, err, sizeof err);
-    tap_ok(st == DT_PLOT_OK && c.outputs == 1 && strstr(c.messages, "exited with status 1; "
+    ok(st == DT_PLOT_OK && c.outputs == 1 && strstr(c.messages, "exited with status 1; "
            "restarting it"), "died in mid-figure: reported, restarted, drawn%s%s",
            st ? ": " : "", st ? err : "");
     dt_plotter_free(p);
@@ -261,7 +263,7 @@ int main(void)
     const char *always = fake_gnuplot("dies-always", "exit 1", 0);
     p = capture_plotter(&c, always, 0);
     st = dt_plot_kf(p, &s, &big, 1, NULL, err, sizeof err);
-    tap_ok(st == DT_PLOT_EGNUPLOT && strstr(err, "twice"),
+    ok(st == DT_PLOT_EGNUPLOT && strstr(err, "twice"),
            "dies in mid-figure every time: given up after one restart: %s", err);
     dt_plotter_free(p);
 
@@ -271,19 +273,19 @@ int main(void)
     t0 = now();
     st = dt_plot_kf(p, &s, &big, 1, NULL, err, sizeof err);
     dt = now() - t0;
-    tap_ok(st == DT_PLOT_EGNUPLOT && strstr(err, "did not finish the figure within 1.0 s") &&
+    ok(st == DT_PLOT_EGNUPLOT && strstr(err, "did not finish the figure within 1.0 s") &&
            dt < 6, "hangs in mid-figure: stopped after %.1f s: %s", dt, err);
-    tap_ok(dt_plotter_gnuplot_pid(p) == -1, "and not left running");
+    ok(dt_plotter_gnuplot_pid(p) == -1, "and not left running");
     dt_plotter_free(p);
     free(x);
     free(y);
 
     int fds_after = open_fds();
     if (fds_before >= 0)
-        tap_ok(fds_after == fds_before, "no file descriptor leaked by all of the above "
+        ok(fds_after == fds_before, "no file descriptor leaked by all of the above "
                "(%d open before, %d after)", fds_before, fds_after);
     else
-        tap_skip("no /proc/self/fd", "file descriptor leak check");
+        tap_skip(1, NULL, "no /proc/self/fd", "file descriptor leak check");
     capture_reset(&c);
-    return tap_done();
+    return scratch_done(done_testing());
 }

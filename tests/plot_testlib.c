@@ -17,43 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-/* ---- TAP ---- */
-static int tap_n, tap_failed;
 static char scratch_path[512];
-
-int tap_ok(int cond, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    printf("%sok %d - ", cond ? "" : "not ", ++tap_n);
-    vprintf(fmt, ap);
-    printf("\n");
-    va_end(ap);
-    if (!cond)
-        tap_failed++;
-    fflush(stdout);
-    return cond;
-}
-
-void tap_skip(const char *why, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    printf("ok %d - ", ++tap_n);
-    vprintf(fmt, ap);
-    printf(" # SKIP %s\n", why);
-    va_end(ap);
-}
-
-void tap_diag(const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    printf("# ");
-    vprintf(fmt, ap);
-    printf("\n");
-    va_end(ap);
-}
 
 static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
 {
@@ -61,16 +25,15 @@ static int remove_entry(const char *path, const struct stat *sb, int flag, struc
     return remove(path);
 }
 
-int tap_done(void)
+int scratch_done(int status)
 {
-    printf("1..%d\n", tap_n);
     if (scratch_path[0]) {
-        if (tap_failed)
-            tap_diag("files kept in %s", scratch_path);
+        if (status)
+            printf("# files kept in %s\n", scratch_path);
         else
             nftw(scratch_path, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
     }
-    return tap_failed ? 1 : 0;
+    return status;
 }
 
 /* ---- scratch ---- */

@@ -1,4 +1,4 @@
-/* plot_testlib.h — what the plotting tests share: TAP output, a scratch
+/* plot_testlib.h — what the plotting tests share (TAP output is tap.h's): a scratch
  * directory, collecting the plotter's messages and dumb text, sample data for
  * every figure (made-up curves: these tests check drawing, not physics) and
  * checks of the files gnuplot writes (PNG structure and content). */
@@ -9,18 +9,13 @@
 
 #include "plot/plot.h"
 
-/* ---- TAP ---- */
-/* Report one test; returns cond. */
-int tap_ok(int cond, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-void tap_skip(const char *why, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-void tap_diag(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-/* Print the plan; returns the exit status (0 when every test passed). */
-int tap_done(void);
-
 /* ---- scratch space ---- */
-/* A fresh directory under $TMPDIR (or /tmp); removed by tap_done when every
- * test passed, kept for inspection otherwise.  Returns its path (static). */
+/* A fresh directory under $TMPDIR (or /tmp); removed by scratch_done when
+ * every test passed, kept for inspection otherwise.  Returns its path (static). */
 const char *scratch_dir(void);
+/* Remove the scratch directory if status (done_testing's) is 0, else name
+ * it in a comment; returns status. */
+int scratch_done(int status);
 /* scratch_dir()/name in a static rotating buffer. */
 const char *scratch(const char *name);
 int file_exists(const char *path);

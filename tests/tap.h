@@ -1,15 +1,46 @@
-/* tap.h — the few TAP helpers the C test programs need: ok() prints one
- * "ok N - ..." or "not ok N - ..." line, done_testing() the plan and returns
- * the exit status. */
+/* tap.h — the one TAP helper of the C test programs (Test Anything Protocol).
+ *
+ *   tap_plan(N)                 declare up front that N tests follow ("1..N");
+ *                               done_testing() then fails unless exactly N ran
+ *   ok(COND, FMT, ...)          "ok N - what" or "not ok N - what"; returns COND
+ *   tap_close(GOT, WANT, RTOL, FLOOR, WHAT)   |got - want| <= rtol * max(|want|, floor)
+ *   tap_cclose(...)             the same for complex values; both print the
+ *                               values and the error when they fail
+ *   tap_skip(N, NEED, WHY, FMT, ...)   N tests skipped ("ok N - what # SKIP why");
+ *                               NEED names what the tests need ("gnuplot", or
+ *                               NULL): when it is a word of $DETUNE_REQUIRE
+ *                               (CI lists what it installs there) the skip is
+ *                               a failure instead, so nothing CI must run can
+ *                               skip silently
+ *   tap_skip_rest(NEED, WHY, FMT, ...)  skip what remains of the plan
+ *   tap_diag(FMT, ...)          a "# ..." comment line
+ *   done_testing()              the exit status: 0 when every test passed and
+ *                               the plan (if declared) was kept
+ *
+ * Without tap_plan the plan is printed at the end from the count run
+ * (test_aero.c and, through core_tap.h, test_table1.c still do that); every
+ * other test declares its count. */
 #ifndef DT_TAP_H
 #define DT_TAP_H
 
+#include <complex.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
-static int tap_count, tap_failed;
+static int tap_count, tap_failed, tap_planned = -1;
 
-static int ok(int pass, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+static void tap_plan(int n) __attribute__((unused));
+static void tap_plan(int n)
+{
+    tap_planned = n;
+    printf("1..%d\n", n);
+    fflush(stdout);
+}
+
+static int ok(int pass, const char *fmt, ...) __attribute__((format(printf, 2, 3), unused));
 static int ok(int pass, const char *fmt, ...)
 {
     va_list ap;
@@ -24,9 +55,95 @@ static int ok(int pass, const char *fmt, ...)
     return pass;
 }
 
+static void tap_diag(const char *fmt, ...) __attribute__((format(printf, 1, 2), unused));
+static void tap_diag(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    printf("# ");
+    vprintf(fmt, ap);
+    putchar('\n');
+    va_end(ap);
+    fflush(stdout);
+}
+
+/* need is a word of $DETUNE_REQUIRE */
+static int tap_required(const char *need) __attribute__((unused));
+static int tap_required(const char *need)
+{
+    const char *req = getenv("DETUNE_REQUIRE");
+    size_t n = need ? strlen(need) : 0;
+    if (!req || !n)
+        return 0;
+    for (const char *p = req; (p = strstr(p, need)) != NULL; p += n)
+        if ((p == req || p[-1] == ' ' || p[-1] == ',') &&
+            (p[n] == '\0' || p[n] == ' ' || p[n] == ','))
+            return 1;
+    return 0;
+}
+
+static void tap_skip(int n, const char *need, const char *why, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5), unused));
+static void tap_skip(int n, const char *need, const char *why, const char *fmt, ...)
+{
+    int required = tap_required(need);
+    for (int i = 0; i < n; i++) {
+        va_list ap;
+        va_start(ap, fmt);
+        printf("%sok %d - ", required ? "not " : "", ++tap_count);
+        vprintf(fmt, ap);
+        va_end(ap);
+        if (required) {
+            printf(" (skipped, but DETUNE_REQUIRE names %s: %s)\n", need, why);
+            tap_failed++;
+        } else {
+            printf(" # SKIP %s\n", why);
+        }
+    }
+    fflush(stdout);
+}
+
+/* Skip what remains of the declared plan. */
+#define tap_skip_rest(need, why, ...) \
+    tap_skip(tap_planned > tap_count ? tap_planned - tap_count : 0, need, why, __VA_ARGS__)
+
+static int tap_close(double got, double want, double rtol, double floor, const char *what)
+    __attribute__((unused));
+static int tap_close(double got, double want, double rtol, double floor, const char *what)
+{
+    double scale = fabs(want) > floor ? fabs(want) : floor;
+    int pass = fabs(got - want) <= rtol * scale;
+    if (!pass)
+        printf("# %s: got %.15g want %.15g (rel err %.3g, tol %.3g)\n", what, got, want,
+               fabs(got - want) / scale, rtol);
+    return ok(pass, "%s", what);
+}
+
+static int tap_cclose(double complex got, double complex want, double rtol, double floor,
+                      const char *what) __attribute__((unused));
+static int tap_cclose(double complex got, double complex want, double rtol, double floor,
+                      const char *what)
+{
+    double scale = cabs(want) > floor ? cabs(want) : floor;
+    int pass = cabs(got - want) <= rtol * scale;
+    if (!pass)
+        printf("# %s: got %.15g%+.15gi want %.15g%+.15gi (rel err %.3g, tol %.3g)\n", what,
+               creal(got), cimag(got), creal(want), cimag(want), cabs(got - want) / scale,
+               rtol);
+    return ok(pass, "%s", what);
+}
+
+static int done_testing(void) __attribute__((unused));
 static int done_testing(void)
 {
-    printf("1..%d\n", tap_count);
+    if (tap_planned < 0) {
+        printf("1..%d\n", tap_count);
+    } else if (tap_count != tap_planned) {
+        printf("# planned %d tests but ran %d\n", tap_planned, tap_count);
+        return 1;
+    }
+    if (tap_failed)
+        printf("# %d of %d tests failed\n", tap_failed, tap_count);
     return tap_failed ? 1 : 0;
 }
 

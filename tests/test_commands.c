@@ -404,6 +404,7 @@ static void test_completion(void)
 
 int main(void)
 {
+    tap_plan(115);    /* every test below, fixed: one that drops out fails the plan */
     start();
     test_command_table();
     test_param_table();

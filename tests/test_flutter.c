@@ -14,7 +14,7 @@
 #include "core/flutter.h"
 #include "core/provider.h"
 #include "synthetic.h"
-#include "core_tap.h"
+#include "tap.h"
 
 /* The rotor used throughout: 6 blades, EA = CG - 0.1 at midchord, mu 200,
  * omega_h/omega_a 0.5 with the influence model of strength 1.  Its torsion
@@ -94,7 +94,7 @@ static void opts(dt_flutter_opts *o, double klo, double khi, int res)
     o->resonances = res;
 }
 
-static void test_two_intervals(tap_state *t)
+static void test_two_intervals(void)
 {
     synth_ctx sc;
     dt_flutter_problem p = rotor(&sc);
@@ -102,45 +102,45 @@ static void test_two_intervals(tap_state *t)
     opts(&o, 0.2, 1.5, 0);
     dt_flutter_result r;
     dt_status st = dt_flutter_search(&p, &o, NULL, &r);
-    tap_ok(t, st == DT_OK && r.complete, "search runs (status %d)", st);
-    tap_ok(t, r.strict.n == 2 && r.strict.n_found == 2, "two unstable intervals found (%d)",
+    ok(st == DT_OK && r.complete, "search runs (status %d)", st);
+    ok(r.strict.n == 2 && r.strict.n_found == 2, "two unstable intervals found (%d)",
            r.strict.n);
     if (r.strict.n != 2)
         return;
     const dt_flutter_interval *hi = &r.strict.iv[0], *lo = &r.strict.iv[1];
-    tap_ok(t, hi->k_hi > lo->k_hi, "intervals reported highest first");
-    tap_ok(t, lo->open_lo && lo->k_lo == 0.2 && !hi->open_lo && !hi->open_hi,
+    ok(hi->k_hi > lo->k_hi, "intervals reported highest first");
+    ok(lo->open_lo && lo->k_lo == 0.2 && !hi->open_lo && !hi->open_hi,
            "the lower interval reaches klo (open), the upper one has two crossings");
-    tap_ok(t, r.strict.kf == hi->k_hi && !r.strict.above, "k_f is the top edge of the highest");
+    ok(r.strict.kf == hi->k_hi && !r.strict.above, "k_f is the top edge of the highest");
 
     double x[8];
     int nx = brute_crossings(&p, 0.2, 1.5, 2e-3, 1e-5, x, 8);
-    tap_ok(t, nx == 3, "brute-force scan sees three crossings (%d)", nx);
+    ok(nx == 3, "brute-force scan sees three crossings (%d)", nx);
     if (nx == 3) {
-        tap_ok(t, fabs(lo->k_hi - x[0]) <= 1e-4, "lower interval top %.6f vs brute force %.6f",
+        ok(fabs(lo->k_hi - x[0]) <= 1e-4, "lower interval top %.6f vs brute force %.6f",
                lo->k_hi, x[0]);
-        tap_ok(t, fabs(hi->k_lo - x[1]) <= 1e-4, "upper interval bottom %.6f vs brute force %.6f",
+        ok(fabs(hi->k_lo - x[1]) <= 1e-4, "upper interval bottom %.6f vs brute force %.6f",
                hi->k_lo, x[1]);
-        tap_ok(t, fabs(hi->k_hi - x[2]) <= 1e-4, "k_f %.6f vs brute force %.6f", hi->k_hi, x[2]);
+        ok(fabs(hi->k_hi - x[2]) <= 1e-4, "k_f %.6f vs brute force %.6f", hi->k_hi, x[2]);
     }
     int rb = -1;
     double g = gmin(&p, hi->k_hi - 5e-4, &rb);
-    tap_ok(t, g < 0 && rb == hi->phase_index,
+    ok(g < 0 && rb == hi->phase_index,
            "critical phase %d is the one unstable just below k_f (%d)", hi->phase_index, rb);
     gmin(&p, lo->k_hi - 5e-4, &rb);
-    tap_ok(t, rb == lo->phase_index, "critical phase of the lower interval (%d, brute %d)",
+    ok(rb == lo->phase_index, "critical phase of the lower interval (%d, brute %d)",
            lo->phase_index, rb);
     dt_mode m[4];
     int n;
     dt_flutter_modes(&p, hi->k_hi, hi->phase_index, m, &n);
     int i = dt_modes_least_stable(m, n);
-    tap_ok(t, hi->type == DT_TORSION && m[i].type == DT_TORSION, "flutter mode is torsion");
-    tap_cclose(t, hi->omega, m[i].omega, 1e-3, 0, "omega/omega0 at k_f matches the mode there");
-    tap_ok(t, fabs(m[i].damping) < 1e-5, "damping at k_f is zero to the bracket (%.2g)",
+    ok(hi->type == DT_TORSION && m[i].type == DT_TORSION, "flutter mode is torsion");
+    tap_cclose(hi->omega, m[i].omega, 1e-3, 0, "omega/omega0 at k_f matches the mode there");
+    ok(fabs(m[i].damping) < 1e-5, "damping at k_f is zero to the bracket (%.2g)",
            m[i].damping);
-    tap_ok(t, r.main.n == 2 && r.main.kf == r.strict.kf,
+    ok(r.main.n == 2 && r.main.kf == r.strict.kf,
            "without resonances k_f,main = k_f");
-    tap_ok(t, !hi->resonance && !lo->resonance, "no resonance flags without resonances");
+    ok(!hi->resonance && !lo->resonance, "no resonance flags without resonances");
 
     /* the same rotor with Cascade B's resonances sampled densely: smooth
      * curves, so the edges must not move beyond the tolerance */
@@ -148,11 +148,11 @@ static void test_two_intervals(tap_state *t)
     opts(&o2, 0.2, 1.5, 1);
     dt_flutter_result r2;
     dt_flutter_search(&p, &o2, NULL, &r2);
-    tap_ok(t, r2.strict.n == 2 && fabs(r2.strict.kf - r.strict.kf) <= 2e-4 &&
+    ok(r2.strict.n == 2 && fabs(r2.strict.kf - r.strict.kf) <= 2e-4 &&
                   fabs(r2.strict.iv[0].k_lo - hi->k_lo) <= 2e-4 &&
                   fabs(r2.strict.iv[1].k_hi - lo->k_hi) <= 2e-4,
            "dense resonance sampling leaves smooth edges in place");
-    tap_ok(t, r2.evaluations > r.evaluations, "and costs more evaluations (%ld > %ld)",
+    ok(r2.evaluations > r.evaluations, "and costs more evaluations (%ld > %ld)",
            r2.evaluations, r.evaluations);
 
     /* a finer tolerance moves k_f by less than the coarse one allows */
@@ -160,15 +160,15 @@ static void test_two_intervals(tap_state *t)
     o3.ktol = 1e-7;
     dt_flutter_result r3;
     dt_flutter_search(&p, &o3, NULL, &r3);
-    tap_ok(t, fabs(r3.strict.kf - r.strict.kf) <= 1e-4,
+    ok(fabs(r3.strict.kf - r.strict.kf) <= 1e-4,
            "ktol 1e-7 agrees with ktol 1e-4 to 1e-4 (%.2g)", fabs(r3.strict.kf - r.strict.kf));
-    tap_ok(t, r3.strict.n == 2 && fabs(r3.strict.kf - x[2]) <= 2e-5,
+    ok(r3.strict.n == 2 && fabs(r3.strict.kf - x[2]) <= 2e-5,
            "ktol 1e-7 agrees with the 1e-5 brute force (%.2g)", fabs(r3.strict.kf - x[2]));
 }
 
 /* A narrow destabilising feature at beta = 180 deg's resonance k = 1.1978:
  * a window of its own above the main boundary, flagged, gone in k_f,main. */
-static void test_window(tap_state *t)
+static void test_window(void)
 {
     synth_ctx sc;
     dt_flutter_problem p = rotor(&sc);
@@ -182,39 +182,39 @@ static void test_window(tap_state *t)
     double kres[4];
     dt_resonance_k(&p.cascade, 1, M_PI, 1.5, kres, 4);
     const dt_flutter_interval *w = &r.strict.iv[0];
-    tap_ok(t, r.strict.n >= 3 && w->phase_index == 3 && w->resonance &&
+    ok(r.strict.n >= 3 && w->phase_index == 3 && w->resonance &&
                   fabs(w->k_hi - kres[0]) < 0.005,
            "strict: the highest interval is a window at beta = 180 deg's resonance %.4f, flagged",
            kres[0]);
-    tap_ok(t, w->k_hi - w->k_lo < 0.005 && w->k_lo < kres[0] && w->k_hi > kres[0],
+    ok(w->k_hi - w->k_lo < 0.005 && w->k_lo < kres[0] && w->k_hi > kres[0],
            "the window [%.5f, %.5f] straddles the resonance and is narrow", w->k_lo, w->k_hi);
     /* brute force across the window, phase 3 only matters there */
     double x[4];
     int nx = brute_crossings(&p, 1.19, 1.205, 1e-4, 1e-6, x, 4);
-    tap_ok(t, nx == 2 && fabs(x[0] - w->k_lo) <= 1e-4 && fabs(x[1] - w->k_hi) <= 1e-4,
+    ok(nx == 2 && fabs(x[0] - w->k_lo) <= 1e-4 && fabs(x[1] - w->k_hi) <= 1e-4,
            "window edges vs brute force (%d crossings: %.6f %.6f)", nx, nx > 0 ? x[0] : NAN,
            nx > 1 ? x[1] : NAN);
     int below = 0;
     for (int i = 1; i < r.strict.n; i++)
         if (r.strict.iv[i].phase_index == 2 && !r.strict.iv[i].resonance)
             below = 1;
-    tap_ok(t, below, "the main torsion interval (beta = 120 deg) is still reported below it");
-    tap_ok(t, r.main.n == 2 && !r.main.iv[0].resonance && r.main.iv[0].phase_index == 2,
+    ok(below, "the main torsion interval (beta = 120 deg) is still reported below it");
+    ok(r.main.n == 2 && !r.main.iv[0].resonance && r.main.iv[0].phase_index == 2,
            "k_f,main: the windows are smoothed away, the main boundary remains");
-    tap_ok(t, r.main.kf < w->k_lo, "k_f,main %.5f lies below the window", r.main.kf);
+    ok(r.main.kf < w->k_lo, "k_f,main %.5f lies below the window", r.main.kf);
 
     /* without the feature the main boundary is the same crossing */
     dt_flutter_problem q = rotor(&sc);
     dt_flutter_result rq;
     dt_flutter_search(&q, &o, NULL, &rq);
-    tap_ok(t, fabs(rq.strict.kf - r.main.kf) <= 1e-4,
+    ok(fabs(rq.strict.kf - r.main.kf) <= 1e-4,
            "k_f,main equals the undisturbed rotor's k_f (%.6f vs %.6f)", r.main.kf, rq.strict.kf);
 }
 
 /* A feature at the critical phase's own resonance, right on the main
  * boundary: the strict k_f follows the feature, k_f,main is the crossing of
  * the chord between the band edges. */
-static void test_chord(tap_state *t)
+static void test_chord(void)
 {
     synth_ctx sc;
     dt_flutter_problem p = rotor(&sc);
@@ -236,28 +236,28 @@ static void test_chord(tap_state *t)
     dt_flutter_modes(&p, hi, 2, m, &n);
     double ghi = m[dt_modes_least_stable(m, n)].damping;
     double kchord = lo + glo * (hi - lo) / (glo - ghi);
-    tap_ok(t, glo < 0 && ghi > 0, "band edges of beta = 120 deg straddle zero damping");
-    tap_close(t, r.main.kf, kchord, 1e-12, 0, "k_f,main = crossing of the chord between band edges");
-    tap_ok(t, r.main.iv[0].phase_index == 2 && r.main.iv[0].resonance,
+    ok(glo < 0 && ghi > 0, "band edges of beta = 120 deg straddle zero damping");
+    tap_close(r.main.kf, kchord, 1e-12, 0, "k_f,main = crossing of the chord between band edges");
+    ok(r.main.iv[0].phase_index == 2 && r.main.iv[0].resonance,
            "k_f,main is flagged resonance-driven (its top edge is inside the band)");
     double x[4];
     int nx = brute_crossings(&p, 0.79, 0.84, 2e-4, 1e-6, x, 4);
-    tap_ok(t, nx >= 1 && fabs(x[nx - 1] - r.strict.kf) <= 1e-4,
+    ok(nx >= 1 && fabs(x[nx - 1] - r.strict.kf) <= 1e-4,
            "strict k_f %.6f follows the feature (brute force %.6f)", r.strict.kf,
            nx >= 1 ? x[nx - 1] : NAN);
-    tap_ok(t, r.strict.kf - r.main.kf > 0.01, "strict and smoothed boundaries differ (%.4f, %.4f)",
+    ok(r.strict.kf - r.main.kf > 0.01, "strict and smoothed boundaries differ (%.4f, %.4f)",
            r.strict.kf, r.main.kf);
     /* a zero band turns the smoothing off */
     dt_flutter_opts o0 = o;
     o0.resband = 0;
     dt_flutter_result r0;
     dt_flutter_search(&p, &o0, NULL, &r0);
-    tap_ok(t, r0.main.kf == r0.strict.kf && fabs(r0.strict.kf - r.strict.kf) <= 1e-4,
+    ok(r0.main.kf == r0.strict.kf && fabs(r0.strict.kf - r.strict.kf) <= 1e-4,
            "resband 0: k_f,main = k_f");
 }
 
 /* eps = 0: the alternate-blade search (4x4 per Phi) finds the tuned k_f. */
-static void test_alternate_identity(tap_state *t)
+static void test_alternate_identity(void)
 {
     synth_ctx sc;
     dt_flutter_problem p = rotor(&sc);
@@ -273,20 +273,20 @@ static void test_alternate_identity(tap_state *t)
         dt_flutter_result a, b;
         dt_flutter_search(&p, &o, NULL, &a);
         dt_flutter_search(&q, &o, NULL, &b);
-        int ok = a.strict.n == b.strict.n && a.strict.n > 0;
-        for (int i = 0; ok && i < a.strict.n; i++) {
-            ok = fabs(a.strict.iv[i].k_hi - b.strict.iv[i].k_hi) <= 2e-4 &&
+        int good = a.strict.n == b.strict.n && a.strict.n > 0;
+        for (int i = 0; good && i < a.strict.n; i++) {
+            good = fabs(a.strict.iv[i].k_hi - b.strict.iv[i].k_hi) <= 2e-4 &&
                  (a.strict.iv[i].open_lo || fabs(a.strict.iv[i].k_lo - b.strict.iv[i].k_lo) <= 2e-4);
             int rb = b.strict.iv[i].phase_index, ra = a.strict.iv[i].phase_index;
-            ok = ok && (ra == rb || ra == rb + 3);
+            good = good && (ra == rb || ra == rb + 3);
         }
-        tap_ok(t, ok, "%s: alternate-blade intervals = tuned intervals, Phi/2 or Phi/2+180 "
+        ok(good, "%s: alternate-blade intervals = tuned intervals, Phi/2 or Phi/2+180 "
                       "the tuned phase (k_f %.6f vs %.6f)",
                sdof ? "SDOF" : "coupled", a.strict.kf, b.strict.kf);
     }
 }
 
-static void test_range_edges(tap_state *t)
+static void test_range_edges(void)
 {
     synth_ctx sc;
     dt_flutter_problem p = rotor(&sc);
@@ -294,31 +294,31 @@ static void test_range_edges(tap_state *t)
     opts(&o, 0.9, 1.5, 1);
     dt_flutter_result r;
     dt_status st = dt_flutter_search(&p, &o, NULL, &r);
-    tap_ok(t, st == DT_OK && r.strict.n == 0 && isnan(r.strict.kf) && isnan(r.main.kf) &&
+    ok(st == DT_OK && r.strict.n == 0 && isnan(r.strict.kf) && isnan(r.main.kf) &&
                   !r.strict.above,
            "stable over the whole range: no interval, k_f = NaN");
     opts(&o, 0.5, 0.7, 1);
     dt_flutter_search(&p, &o, NULL, &r);
-    tap_ok(t, r.strict.n == 1 && r.strict.above && isnan(r.strict.kf) && r.strict.iv[0].open_hi &&
+    ok(r.strict.n == 1 && r.strict.above && isnan(r.strict.kf) && r.strict.iv[0].open_hi &&
                   r.strict.iv[0].open_lo && r.strict.iv[0].k_hi == 0.7,
            "unstable through the range: k_f = NaN, above set, interval open at both ends");
     char msg[200];
     dt_flutter_opts bad;
     opts(&bad, 1.0, 0.5, 1);
-    tap_ok(t, dt_flutter_check(&p, &bad, msg, sizeof msg) == DT_EINVAL && strstr(msg, "krange"),
+    ok(dt_flutter_check(&p, &bad, msg, sizeof msg) == DT_EINVAL && strstr(msg, "krange"),
            "krange LO >= HI refused naming krange");
     dt_flutter_problem q = p;
     q.cascade.detuning = 0.1;
-    tap_ok(t, dt_flutter_search(&q, NULL, NULL, &r) == DT_EINVAL && isnan(r.strict.kf),
+    ok(dt_flutter_search(&q, NULL, NULL, &r) == DT_EINVAL && isnan(r.strict.kf),
            "detuning with the tuned model refused");
     q = p;
     q.per = 2;
     q.cascade.blades = 7;
-    tap_ok(t, dt_flutter_check(&q, NULL, msg, sizeof msg) == DT_EINVAL && strstr(msg, "even"),
+    ok(dt_flutter_check(&q, NULL, msg, sizeof msg) == DT_EINVAL && strstr(msg, "even"),
            "alternate blades with odd N refused");
     q = p;
     q.structure.set[1].mu = 150;
-    tap_ok(t, dt_flutter_check(&q, NULL, msg, sizeof msg) == DT_EINVAL,
+    ok(dt_flutter_check(&q, NULL, msg, sizeof msg) == DT_EINVAL,
            "structurally detuned sets with the tuned model refused");
 }
 
@@ -342,7 +342,7 @@ static void note_progress(void *ctx, double f)
     h->last = f;
 }
 
-static void test_hooks_and_sweep(tap_state *t)
+static void test_hooks_and_sweep(void)
 {
     synth_ctx sc;
     dt_flutter_problem p = rotor(&sc);
@@ -352,12 +352,12 @@ static void test_hooks_and_sweep(tap_state *t)
     dt_flutter_hooks h = { stop_after, note_progress, &hs };
     dt_flutter_result r;
     dt_status st = dt_flutter_search(&p, &o, &h, &r);
-    tap_ok(t, st == DT_EINTERRUPT && !r.complete && r.strict.n == 0 && isnan(r.strict.kf),
+    ok(st == DT_EINTERRUPT && !r.complete && r.strict.n == 0 && isnan(r.strict.kf),
            "interrupt stops a search with DT_EINTERRUPT and no half result");
 
     hs = (hook_state){ 0, 1 << 30, 0, 1 };
     st = dt_flutter_search(&p, &o, &h, &r);
-    tap_ok(t, st == DT_OK && hs.monotone && fabs(hs.last - 1) < 1e-12,
+    ok(st == DT_OK && hs.monotone && fabs(hs.last - 1) < 1e-12,
            "progress rises monotonically to 1");
 
     const double ratios[3] = { 0.5, 0.8, 4.0 };
@@ -366,7 +366,7 @@ static void test_hooks_and_sweep(tap_state *t)
     hs = (hook_state){ 0, 1 << 30, 0, 1 };
     sc.calls = 0;
     st = dt_flutter_sweep_ratio(&p, &o, &h, 3, ratios, rows, &done);
-    tap_ok(t, st == DT_OK && done == 3 && hs.monotone && fabs(hs.last - 1) < 1e-12,
+    ok(st == DT_OK && done == 3 && hs.monotone && fabs(hs.last - 1) < 1e-12,
            "sweep over three ratios completes with monotone progress");
     int calls_sweep = sc.calls;
     /* each row is the search at that ratio; the SDOF result is shared */
@@ -380,12 +380,12 @@ static void test_hooks_and_sweep(tap_state *t)
                ri.strict.kf == rows[i].coupled.strict.kf &&
                ri.main.kf == rows[i].coupled.main.kf && rows[i].ratio == ratios[i];
     }
-    tap_ok(t, same, "sweep rows equal the single searches at each ratio");
+    ok(same, "sweep rows equal the single searches at each ratio");
     dt_flutter_problem s = p;
     s.sdof = 1;
     dt_flutter_result rs;
     dt_flutter_search(&s, &o, NULL, &rs);
-    tap_ok(t, rows[0].sdof.strict.kf == rs.strict.kf && rows[2].sdof.strict.kf == rs.strict.kf,
+    ok(rows[0].sdof.strict.kf == rs.strict.kf && rows[2].sdof.strict.kf == rs.strict.kf,
            "the SDOF column is the SDOF search (k_f %.6f)", rs.strict.kf);
     /* SDOF is the stiff-bending limit of the coupled model: k_f converges to
      * it as omega_h/omega_a grows */
@@ -395,29 +395,30 @@ static void test_hooks_and_sweep(tap_state *t)
     double d0 = fabs(fr[0].coupled.strict.kf - rs.strict.kf);
     double d1 = fabs(fr[1].coupled.strict.kf - rs.strict.kf);
     double d2 = fabs(fr[2].coupled.strict.kf - rs.strict.kf);
-    tap_ok(t, d2 < d1 && d1 < d0 && d2 < 1e-3 && fr[2].coupled.strict.iv[0].type == DT_TORSION,
+    ok(d2 < d1 && d1 < d0 && d2 < 1e-3 && fr[2].coupled.strict.iv[0].type == DT_TORSION,
            "coupled k_f -> SDOF k_f as omega_h/omega_a = 4, 8, 16 (differences %.2g %.2g %.2g)",
            d0, d1, d2);
     /* the sweep's private cache: one search's sampling plus refinements */
-    tap_ok(t, calls_sweep < 2 * r.evaluations,
+    ok(calls_sweep < 2 * r.evaluations,
            "sweep of 3 ratios + SDOF made %d provider calls, < 2x one search's %ld evaluations",
            calls_sweep, r.evaluations);
 
     hs = (hook_state){ 0, 2 * (int)r.evaluations, 0, 1 };
     st = dt_flutter_sweep_ratio(&p, &o, &h, 3, ratios, rows, &done);
-    tap_ok(t, st == DT_EINTERRUPT && done >= 0 && done < 3,
-           "interrupted sweep keeps its completed rows (%d)", done);
-    if (done > 0)
-        tap_ok(t, rows[0].coupled.complete && rows[0].coupled.strict.n > 0,
-               "the completed row is intact");
+    /* the budget (twice one search's evaluations) covers the first row at
+     * least, so the first row is always there to check */
+    ok(st == DT_EINTERRUPT && done >= 1 && done < 3,
+           "interrupted sweep keeps its completed rows (%d, at least the first)", done);
+    ok(done >= 1 && rows[0].coupled.complete && rows[0].coupled.strict.n > 0,
+           "the completed row is intact");
 }
 
-static void test_cache(tap_state *t)
+static void test_cache(void)
 {
     synth_ctx sc;
     dt_flutter_problem p = rotor(&sc);
     dt_aerocache *c = dt_aerocache_new(0);
-    tap_ok(t, c != NULL, "cache allocated");
+    ok(c != NULL, "cache allocated");
     dt_aerocache_bind(c, synth_loads, &sc, NULL, 0);
     p.loads = dt_aerocache_loads;
     p.loads_ctx = c;
@@ -428,47 +429,47 @@ static void test_cache(tap_state *t)
     dt_flutter_search(&p, &o, NULL, &a);
     int c1 = sc.calls;
     dt_flutter_search(&p, &o, NULL, &b);
-    tap_ok(t, sc.calls == c1 && a.strict.kf == b.strict.kf,
+    ok(sc.calls == c1 && a.strict.kf == b.strict.kf,
            "a repeated search is served from the cache (%d provider calls, then none)", c1);
     p.structure.set[0].x_alpha = p.structure.set[1].x_alpha = 0.05;
     p.ea = 0.45;
     dt_flutter_search(&p, &o, NULL, &b);
-    tap_ok(t, sc.calls - c1 < c1 / 10,
+    ok(sc.calls - c1 < c1 / 10,
            "new x_alpha and EA reuse the grid: %d new calls (refinements only)", sc.calls - c1);
     dt_aerocache_stats s;
     dt_aerocache_get_stats(c, &s);
-    tap_ok(t, s.hits > 0 && s.misses == (unsigned long)sc.calls && s.entries == s.misses,
+    ok(s.hits > 0 && s.misses == (unsigned long)sc.calls && s.entries == s.misses,
            "stats: %lu hits, %lu misses, %lu entries", s.hits, s.misses, s.entries);
     /* rebinding to another geometry key empties it */
     double key = 1.0;
     dt_aerocache_bind(c, synth_loads, &sc, &key, sizeof key);
     dt_aerocache_get_stats(c, &s);
-    tap_ok(t, s.entries == 0 && s.flushes == 1, "a new geometry key empties the cache");
+    ok(s.entries == 0 && s.flushes == 1, "a new geometry key empties the cache");
     dt_aerocache_bind(c, synth_loads, &sc, &key, sizeof key);
     dt_blade_loads L1, L2;
     dt_aerocache_loads(c, 0.9, 1.0, 1, &L1);
     dt_aerocache_bind(c, synth_loads, &sc, &key, sizeof key);
     dt_aerocache_get_stats(c, &s);
-    tap_ok(t, s.entries == 1, "binding to the same key keeps the entries");
+    ok(s.entries == 1, "binding to the same key keeps the entries");
     dt_aerocache_free(c);
 
     /* a tiny cache overflows, flushes and stays correct */
     c = dt_aerocache_new(8);
     dt_aerocache_bind(c, synth_loads, &sc, NULL, 0);
-    int ok = 1;
+    int good = 1;
     for (int i = 0; i < 40; i++) {
         double k = 0.5 + 0.01 * (i % 13), ph = 0.3 * (i % 5);
         dt_aerocache_loads(c, k, ph, 1, &L1);
         synth_loads(&sc, k, ph, 1, &L2);
-        ok = ok && memcmp(L1.lift, L2.lift, sizeof L1.lift) == 0 && L1.k == k;
+        good = good && memcmp(L1.lift, L2.lift, sizeof L1.lift) == 0 && L1.k == k;
     }
     dt_aerocache_get_stats(c, &s);
-    tap_ok(t, ok && s.flushes > 0 && s.entries <= 8,
+    ok(good && s.flushes > 0 && s.entries <= 8,
            "capacity 8: %lu flushes, entries %lu, loads always right", s.flushes, s.entries);
     dt_aerocache_free(c);
 }
 
-static void test_locus(tap_state *t)
+static void test_locus(void)
 {
     synth_ctx sc;
     dt_flutter_problem p = rotor(&sc);
@@ -476,8 +477,8 @@ static void test_locus(tap_state *t)
     dt_mode m[3 * 6 * 2];
     int done;
     dt_status st = dt_flutter_locus(&p, 3, ks, m, &done, NULL);
-    tap_ok(t, st == DT_OK && done == 3, "root locus at three k");
-    int ok = 1;
+    ok(st == DT_OK && done == 3, "root locus at three k");
+    int good = 1;
     for (int i = 0; i < 3; i++) {
         dt_flutter_point pt;
         dt_flutter_least_stable(&p, ks[i], &pt);
@@ -485,19 +486,19 @@ static void test_locus(tap_state *t)
         for (int j = 0; j < 12; j++)
             g = fmin(g, m[i * 12 + j].damping);
         const dt_mode *mp = &m[i * 12 + pt.phase_index * 2];
-        ok = ok && g == pt.damping && pt.mode.damping == g &&
+        good = good && g == pt.damping && pt.mode.damping == g &&
              fmin(mp[0].damping, mp[1].damping) == g && pt.phase == dt_flutter_phase(&p, pt.phase_index);
     }
-    tap_ok(t, ok, "least-stable point = minimum damping of the locus at each k");
+    ok(good, "least-stable point = minimum damping of the locus at each k");
     dt_flutter_point pt;
     dt_flutter_least_stable(&p, 0.6, &pt);
-    tap_ok(t, pt.damping < 0 && pt.phase_index == 2 && pt.mode.type == DT_TORSION,
+    ok(pt.damping < 0 && pt.phase_index == 2 && pt.mode.type == DT_TORSION,
            "at k = 0.6 the least-stable mode is torsion at beta = 120 deg (damping %.4g)",
            pt.damping);
 }
 
 /* Isolated plate, light blades: classical bending-torsion flutter at low k. */
-static void test_plate(tap_state *t)
+static void test_plate(void)
 {
     dt_plate_ctx pc = { 1.281 };
     dt_flutter_problem p;
@@ -516,23 +517,23 @@ static void test_plate(tap_state *t)
     dt_flutter_search(&p, &o, NULL, &r);
     double x[4];
     int nx = brute_crossings(&p, 0.3, 3.0, 5e-3, 1e-5, x, 4);
-    tap_ok(t, r.strict.n == 1 && nx == 1 && fabs(r.strict.kf - x[0]) <= 1e-4,
+    ok(r.strict.n == 1 && nx == 1 && fabs(r.strict.kf - x[0]) <= 1e-4,
            "isolated plate, mu 10: k_f %.6f vs brute force %.6f", r.strict.kf, nx ? x[0] : NAN);
-    tap_ok(t, r.strict.iv[0].open_lo && r.strict.iv[0].phase_index == 0,
+    ok(r.strict.iv[0].open_lo && r.strict.iv[0].phase_index == 0,
            "unstable down to klo (flutter at high flow speed)");
     /* heavier blades flutter at a lower k (higher speed) */
     dt_flutter_problem q = p;
     q.structure.set[0].mu = q.structure.set[1].mu = 40;
     dt_flutter_result rq;
     dt_flutter_search(&q, &o, NULL, &rq);
-    tap_ok(t, rq.strict.n >= 1 && rq.strict.kf < r.strict.kf,
+    ok(rq.strict.n >= 1 && rq.strict.kf < r.strict.kf,
            "mu 40 flutters at lower k than mu 10 (%.4f < %.4f)", rq.strict.kf, r.strict.kf);
     /* per 2 with identical sets: the plate's alternate-blade loads */
     q = p;
     q.per = 2;
     dt_flutter_result r2;
     dt_flutter_search(&q, &o, NULL, &r2);
-    tap_ok(t, r2.strict.n == 1 && fabs(r2.strict.kf - r.strict.kf) <= 2e-4,
+    ok(r2.strict.n == 1 && fabs(r2.strict.kf - r.strict.kf) <= 2e-4,
            "plate, alternate-blade model: same k_f (%.6f)", r2.strict.kf);
 
     /* structural detuning: isolated plates do not interact, so each set
@@ -550,7 +551,7 @@ static void test_plate(tap_state *t)
         dt_flutter_search(&e, &o, NULL, &re);
         dt_flutter_search(&q, &o, NULL, &r2);
         int n_int = r2.strict.n;
-        tap_ok(t, n_int >= 1 && fabs(r2.strict.kf - r.strict.kf) <= 2e-4 && re.strict.kf < r.strict.kf,
+        ok(n_int >= 1 && fabs(r2.strict.kf - r.strict.kf) <= 2e-4 && re.strict.kf < r.strict.kf,
                "structurally detuned plates (light set %s): k_f %.6f = light set's %.6f > heavy's %.6f",
                odd_light ? "odd" : "even", r2.strict.kf, r.strict.kf, re.strict.kf);
     }
@@ -558,16 +559,16 @@ static void test_plate(tap_state *t)
 
 int main(void)
 {
+    tap_plan(66);    /* every test below, fixed: one that drops out fails the plan */
     gsl_set_error_handler_off();   /* the core returns statuses, never aborts */
-    tap_state t = { 0, 0 };
-    test_two_intervals(&t);
-    test_window(&t);
-    test_chord(&t);
-    test_alternate_identity(&t);
-    test_range_edges(&t);
-    test_hooks_and_sweep(&t);
-    test_cache(&t);
-    test_locus(&t);
-    test_plate(&t);
-    return tap_done(&t);
+    test_two_intervals();
+    test_window();
+    test_chord();
+    test_alternate_identity();
+    test_range_edges();
+    test_hooks_and_sweep();
+    test_cache();
+    test_locus();
+    test_plate();
+    return done_testing();
 }

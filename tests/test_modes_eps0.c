@@ -25,7 +25,7 @@
 #include "cli/session.h"
 #include "cli/solver.h"
 #include "core/provider.h"
-#include "core_tap.h"
+#include "tap.h"
 
 enum { MAXMODES = 64 };
 
@@ -119,7 +119,7 @@ static double alternate_error(const dt_flutter_problem *p, double k, const csv_m
 }
 
 /* Routes A and B for the rotor that `setup` makes. */
-static void check_session(tap_state *t, struct dt_session *s, const char *setup, int sdof)
+static void check_session(struct dt_session *s, const char *setup, int sdof)
 {
     char line[400];
     snprintf(line, sizeof line, "%s; set format csv; modes%s", setup, sdof ? " sdof" : "");
@@ -127,11 +127,11 @@ static void check_session(tap_state *t, struct dt_session *s, const char *setup,
     int nt = modes_csv(s, line, tuned, MAXMODES);
     int np = s->p.cascade.blades, per_mode = sdof ? 1 : 2;
     const char *model = sdof ? " (SDOF)" : "";
-    if (!tap_ok(t, nt == np * per_mode, "%s%s: modes prints %d tuned modes (%d)", setup, model,
+    if (!ok(nt == np * per_mode, "%s%s: modes prints %d tuned modes (%d)", setup, model,
                 np * per_mode, nt))
         return;
     dt_flutter_problem p;
-    if (!tap_ok(t, dt_session_flutter_problem(s, sdof, &p) == 0 && p.per == 1,
+    if (!ok(dt_session_flutter_problem(s, sdof, &p) == 0 && p.per == 1,
                 "the session's problem is the tuned one"))
         return;
     dt_flutter_problem q = p;
@@ -140,18 +140,18 @@ static void check_session(tap_state *t, struct dt_session *s, const char *setup,
     q.loads = dt_provider_alternate_from_tuned;
     q.loads_ctx = &alt;
     double ea = alternate_error(&q, s->p.k, tuned, nt);
-    tap_ok(t, ea <= 1e-9, "A %s%s: 4x4 modes (loads from the tuned ones) = union of the modes "
+    ok(ea <= 1e-9, "A %s%s: 4x4 modes (loads from the tuned ones) = union of the modes "
            "command's at Phi/2, Phi/2+180 (largest relative difference %.2e)", setup, model, ea);
     q = p;
     q.per = 2;   /* the solver's own alternate-blade loads of the undetuned cascade */
     double eb = alternate_error(&q, s->p.k, tuned, nt);
-    tap_ok(t, eb <= 1e-7, "B %s%s: 4x4 modes (the solver's per = 2 loads) = union of the modes "
+    ok(eb <= 1e-7, "B %s%s: 4x4 modes (the solver's per = 2 loads) = union of the modes "
            "command's, to the defaults' accuracy (largest relative difference %.2e)", setup,
            model, eb);
 }
 
 /* Route C: tuned and alternate paths on a converged solver. */
-static void check_converged(tap_state *t, dt_aero *fine, double k, double xalpha, double ratio,
+static void check_converged(dt_aero *fine, double k, double xalpha, double ratio,
                             int sdof)
 {
     dt_flutter_problem p;
@@ -165,44 +165,44 @@ static void check_converged(tap_state *t, dt_aero *fine, double k, double xalpha
     dt_section sec = { 200, 0.5774, xalpha, 0.0025, 0.0025, ratio, 1.0 };
     p.structure = dt_structure_uniform(&sec);
     csv_mode tuned[MAXMODES];
-    int nt = 0, ok = 1;
-    for (int r = 0; r < p.cascade.blades && ok; r++) {
+    int nt = 0, good = 1;
+    for (int r = 0; r < p.cascade.blades && good; r++) {
         dt_mode m[4];
         int n;
-        ok = dt_flutter_modes(&p, k, r, m, &n) == DT_OK;
-        for (int i = 0; i < n && ok; i++)
+        good = dt_flutter_modes(&p, k, r, m, &n) == DT_OK;
+        for (int i = 0; i < n && good; i++)
             tuned[nt++] = (csv_mode){ 360.0 * r / p.cascade.blades, creal(m[i].omega),
                                       cimag(m[i].omega), m[i].damping, "" };
     }
     p.per = 2;
-    double e = ok ? alternate_error(&p, k, tuned, nt) : INFINITY;
-    tap_ok(t, e <= 1e-9, "C k %g x_alpha %g ratio %g%s, converged solver: 4x4 modes = union of "
+    double e = good ? alternate_error(&p, k, tuned, nt) : INFINITY;
+    ok(e <= 1e-9, "C k %g x_alpha %g ratio %g%s, converged solver: 4x4 modes = union of "
            "tuned modes (largest relative difference %.2e)", k, xalpha, ratio,
            sdof ? " (SDOF)" : "", e);
 }
 
 int main(void)
 {
-    tap_state t = { 0, 0 };
+    tap_plan(24);    /* every test below, fixed: one that drops out fails the plan */
     struct dt_session s;
     dt_session_init(&s, stdout, stderr);
     char line[64] = "cascade B";
     dt_run_line(&s, line, strlen(line));
-    check_session(&t, &s, "set k 1 xalpha 0.1 ratio 0.6", 0);
-    check_session(&t, &s, "set k 1.3 xalpha -0.1 ratio 1.4", 0);
-    check_session(&t, &s, "set k 0.7 xalpha 0 ratio 0.3 ea 0.4", 0);
-    check_session(&t, &s, "set k 1 xalpha 0.1 ea 0.5", 1);
-    check_session(&t, &s, "set k 1.3", 1);
+    check_session(&s, "set k 1 xalpha 0.1 ratio 0.6", 0);
+    check_session(&s, "set k 1.3 xalpha -0.1 ratio 1.4", 0);
+    check_session(&s, "set k 0.7 xalpha 0 ratio 0.3 ea 0.4", 0);
+    check_session(&s, "set k 1 xalpha 0.1 ea 0.5", 1);
+    check_session(&s, "set k 1.3", 1);
     dt_session_free(&s);
 
     dt_cascade c = dt_cascade_b();
     dt_aero_resolution res = { 10, 10, 10.0, 10, 0 };
     dt_aero *fine = NULL;
-    if (tap_ok(&t, dt_aero_new(&c, &res, &fine) == DT_OK, "a converged solver for Cascade B")) {
-        check_converged(&t, fine, 1.0, 0.1, 0.6, 0);
-        check_converged(&t, fine, 1.3, -0.1, 1.4, 0);
-        check_converged(&t, fine, 1.0, 0.1, 0.6, 1);
+    if (ok(dt_aero_new(&c, &res, &fine) == DT_OK, "a converged solver for Cascade B")) {
+        check_converged(fine, 1.0, 0.1, 0.6, 0);
+        check_converged(fine, 1.3, -0.1, 1.4, 0);
+        check_converged(fine, 1.0, 0.1, 0.6, 1);
         dt_aero_free(fine);
     }
-    return tap_done(&t);
+    return done_testing();
 }

@@ -13,7 +13,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core_tap.h"
+#include "tap.h"
 #include "table1.h"
 
 /* Edges agree when both are refined crossings within 2 ktol, or both are
@@ -56,7 +56,7 @@ static int same_result(const dt_flutter_result *a, const dt_flutter_result *b, d
 
 /* The elastic-axis = CG rotors: EA at ea, both eps, ratios 0.1 .. 2.5, k
  * from 0.1 (at 60 percent chord k_f lies below the default krange). */
-static void ea_cg_rotors(tap_state *t, const dt_flutter_opts *def0, const dt_flutter_opts *fine0)
+static void ea_cg_rotors(const dt_flutter_opts *def0, const dt_flutter_opts *fine0)
 {
     dt_flutter_opts d = *def0, f = *fine0;
     d.klo = f.klo = 0.1;
@@ -71,7 +71,7 @@ static void ea_cg_rotors(tap_state *t, const dt_flutter_opts *def0, const dt_flu
         dt_aero *a = NULL;
         dt_aerocache *cache = dt_aerocache_new(0);
         if (!cache || dt_aero_new(&c, NULL, &a) != DT_OK) {
-            tap_ok(t, 0, "solver for eps %g", c.detuning);
+            ok(0, "solver for eps %g", c.detuning);
             dt_aerocache_free(cache);
             return;
         }
@@ -83,18 +83,18 @@ static void ea_cg_rotors(tap_state *t, const dt_flutter_opts *def0, const dt_flu
             static dt_flutter_sweep_row r1[13], r2[13];
             dt_status s1 = dt_flutter_sweep_ratio(&p, def, NULL, 13, ratio, r1, NULL);
             dt_status s2 = dt_flutter_sweep_ratio(&p, fine, NULL, 13, ratio, r2, NULL);
-            int ok = s1 == DT_OK && s2 == DT_OK;
+            int good = s1 == DT_OK && s2 == DT_OK;
             char why[300] = "";
             double bad = NAN;
-            for (int i = 0; i < 13 && ok; i++)
+            for (int i = 0; i < 13 && good; i++)
                 if (!same_result(&r1[i].coupled, &r2[i].coupled, 2 * def->ktol, why, sizeof why))
-                    ok = 0, bad = ratio[i];
-            if (ok && !same_result(&r1[0].sdof, &r2[0].sdof, 2 * def->ktol, why, sizeof why))
-                ok = 0, bad = 0;
-            tap_ok(t, ok, "EA = CG at %g chord, eps %g, ratio 0.1-2.5 and SDOF: default and fine "
-                   "sampling find the same intervals%s%s", eas[j], c.detuning, ok ? "" : ": ",
+                    good = 0, bad = ratio[i];
+            if (good && !same_result(&r1[0].sdof, &r2[0].sdof, 2 * def->ktol, why, sizeof why))
+                good = 0, bad = 0;
+            ok(good, "EA = CG at %g chord, eps %g, ratio 0.1-2.5 and SDOF: default and fine "
+                   "sampling find the same intervals%s%s", eas[j], c.detuning, good ? "" : ": ",
                    why);
-            if (!ok)
+            if (!good)
                 printf("# at ratio %g (0: SDOF), statuses %d %d\n", bad, s1, s2);
         }
         dt_aerocache_free(cache);
@@ -104,7 +104,7 @@ static void ea_cg_rotors(tap_state *t, const dt_flutter_opts *def0, const dt_flu
 
 int main(void)
 {
-    tap_state t = { 0, 0 };
+    tap_plan(12);    /* every test below, fixed: one that drops out fails the plan */
     dt_flutter_opts def, fine;
     dt_flutter_opts_default(&def);
     fine = def;
@@ -115,30 +115,30 @@ int main(void)
 
     static t1_result a, b;
     dt_status s1 = t1_run(NULL, &def, &a), s2 = t1_run(NULL, &fine, &b);
-    tap_ok(&t, s1 == DT_OK && s2 == DT_OK, "Table I runs with both samplings (%d, %d; %ld and "
+    ok(s1 == DT_OK && s2 == DT_OK, "Table I runs with both samplings (%d, %d; %ld and "
            "%ld loads)", s1, s2, a.aero_calls, b.aero_calls);
     if (s1 == DT_OK && s2 == DT_OK)
         for (int i = 0; i < T1_PARTS; i++) {
-            int ok = 1;
+            int good = 1;
             char why[300] = "";
-            for (int j = 0; j < t1_parts[i].n && ok; j++)
+            for (int j = 0; j < t1_parts[i].n && good; j++)
                 if (!same_result(&a.row[i][j].coupled, &b.row[i][j].coupled, 2 * def.ktol, why,
                                  sizeof why)) {
-                    ok = 0;
+                    good = 0;
                     printf("# ratio %g: %s\n", t1_parts[i].ratio[j], why);
                 }
-            if (ok && !same_result(&a.row[i][0].sdof, &b.row[i][0].sdof, 2 * def.ktol, why,
+            if (good && !same_result(&a.row[i][0].sdof, &b.row[i][0].sdof, 2 * def.ktol, why,
                                    sizeof why)) {
-                ok = 0;
+                good = 0;
                 printf("# SDOF: %s\n", why);
             }
-            tap_ok(&t, ok, "Table I x_alpha %g eps %g (%d ratios and SDOF): default and fine "
+            ok(good, "Table I x_alpha %g eps %g (%d ratios and SDOF): default and fine "
                    "sampling find the same intervals", t1_parts[i].xalpha, t1_parts[i].eps,
                    t1_parts[i].n);
         }
-    tap_ok(&t, a.aero_calls < b.aero_calls,
+    ok(a.aero_calls < b.aero_calls,
            "the default sampling costs fewer aerodynamic evaluations (%ld against %ld)",
            a.aero_calls, b.aero_calls);
-    ea_cg_rotors(&t, &def, &fine);
-    return tap_done(&t);
+    ea_cg_rotors(&def, &fine);
+    return done_testing();
 }

@@ -13,7 +13,7 @@
 #include "core/provider.h"
 #include "core/structure.h"
 #include "synthetic.h"
-#include "core_tap.h"
+#include "tap.h"
 
 static dt_section section(double mu, double ra, double xa, double zh, double za,
                           double gh, double ga)
@@ -30,31 +30,31 @@ static double complex sqrt_pos(double complex lambda)
 }
 
 /* In vacuo, uncoupled: omega = gamma sqrt(1 + 2 i zeta), types pure. */
-static void test_uncoupled(tap_state *t)
+static void test_uncoupled(void)
 {
     dt_section s = section(50, 0.5, 0.0, 0.01, 0.03, 0.6, 1.0);
     dt_mode m[2];
     int n = 0;
     dt_status st = dt_modes_tuned(&s, NULL, 0, m, &n);
-    tap_ok(t, st == DT_OK && n == 2, "in-vacuo tuned 2x2 solves");
+    ok(st == DT_OK && n == 2, "in-vacuo tuned 2x2 solves");
     double complex wb = 0.6 * csqrt(1 + 0.02 * I), wt = csqrt(1 + 0.06 * I);
-    tap_cclose(t, m[0].omega, wb, 1e-12, 0, "uncoupled bending omega = gamma_h sqrt(1+2i zeta_h)");
-    tap_cclose(t, m[1].omega, wt, 1e-12, 0, "uncoupled torsion omega = gamma_a sqrt(1+2i zeta_a)");
-    tap_close(t, m[0].damping, sin(0.5 * atan(0.02)), 1e-12, 0,
+    tap_cclose(m[0].omega, wb, 1e-12, 0, "uncoupled bending omega = gamma_h sqrt(1+2i zeta_h)");
+    tap_cclose(m[1].omega, wt, 1e-12, 0, "uncoupled torsion omega = gamma_a sqrt(1+2i zeta_a)");
+    tap_close(m[0].damping, sin(0.5 * atan(0.02)), 1e-12, 0,
               "bending damping = sin(atan(2 zeta)/2) (~ zeta)");
-    tap_close(t, m[1].damping, sin(0.5 * atan(0.06)), 1e-12, 0, "torsion damping from zeta_a");
-    tap_ok(t, m[0].type == DT_BENDING && m[1].type == DT_TORSION, "uncoupled mode types");
-    tap_ok(t, cabs(m[0].vec[1]) < 1e-14 && fabs(creal(m[0].vec[0]) - 1) < 1e-14 &&
+    tap_close(m[1].damping, sin(0.5 * atan(0.06)), 1e-12, 0, "torsion damping from zeta_a");
+    ok(m[0].type == DT_BENDING && m[1].type == DT_TORSION, "uncoupled mode types");
+    ok(cabs(m[0].vec[1]) < 1e-14 && fabs(creal(m[0].vec[0]) - 1) < 1e-14 &&
                   cabs(m[1].vec[0]) < 1e-14 && fabs(creal(m[1].vec[1]) - 1) < 1e-14,
            "uncoupled eigenvectors are pure plunge / pure pitch, normalised");
-    tap_ok(t, m[0].damping > 0 && cimag(m[0].omega) > 0,
+    ok(m[0].damping > 0 && cimag(m[0].omega) > 0,
            "structural damping makes Im(omega) > 0 (decay with e^{i omega t})");
 }
 
 /* In vacuo with inertial coupling: det[[Gh - l, -x l], [-x l, r^2 (Ga - l)]] = 0,
  * l = (omega/omega0)^2, Gh = gamma_h^2 (1+2i zeta_h), Ga = gamma_a^2 (1+2i zeta_a):
  * (r^2 - x^2) l^2 - r^2 (Gh + Ga) l + r^2 Gh Ga = 0. */
-static void test_coupled_closed_form(tap_state *t)
+static void test_coupled_closed_form(void)
 {
     const double xs[2] = { 0.1, -0.25 };
     for (int c = 0; c < 2; c++) {
@@ -74,13 +74,13 @@ static void test_coupled_closed_form(tap_state *t)
         }
         char what[120];
         snprintf(what, sizeof what, "coupled in-vacuo lower omega, x_alpha = %g (closed form)", xa);
-        tap_cclose(t, m[0].omega, w1, 1e-12, 0, what);
+        tap_cclose(m[0].omega, w1, 1e-12, 0, what);
         snprintf(what, sizeof what, "coupled in-vacuo upper omega, x_alpha = %g (closed form)", xa);
-        tap_cclose(t, m[1].omega, w2, 1e-12, 0, what);
+        tap_cclose(m[1].omega, w2, 1e-12, 0, what);
         snprintf(what, sizeof what, "coupled damping = Im(omega)/|omega|, x_alpha = %g", xa);
-        tap_close(t, m[0].damping, cimag(w1) / cabs(w1), 1e-10, 0, what);
+        tap_close(m[0].damping, cimag(w1) / cabs(w1), 1e-10, 0, what);
         /* inertial coupling pushes the frequencies apart */
-        tap_ok(t, creal(m[0].omega) < gh && creal(m[1].omega) > 1.0,
+        ok(creal(m[0].omega) < gh && creal(m[1].omega) > 1.0,
                "inertial coupling separates the frequencies (x_alpha = %g)", xa);
     }
 }
@@ -134,22 +134,22 @@ static void plate_coefs(double mach, double k, double x0, dt_tuned_coefs *c)
     dt_loads_tuned(&L, x0, c);
 }
 
-static void test_residuals(tap_state *t)
+static void test_residuals(void)
 {
     dt_tuned_coefs a;
     plate_coefs(1.281, 1.0, 0.5, &a);
     /* physics.md §4.1 numbers: the provider chain gives the published plate */
-    tap_cclose(t, a.lhh, -0.6440 - 1.7118 * I, 2e-4, 0, "plate l_hh at M 1.281, k 1 (physics.md 4.1)");
-    tap_cclose(t, a.laa, 0.5789 - 1.3590 * I, 2e-4, 0, "plate l_aa at M 1.281, k 1 (physics.md 4.1)");
+    tap_cclose(a.lhh, -0.6440 - 1.7118 * I, 2e-4, 0, "plate l_hh at M 1.281, k 1 (physics.md 4.1)");
+    tap_cclose(a.laa, 0.5789 - 1.3590 * I, 2e-4, 0, "plate l_aa at M 1.281, k 1 (physics.md 4.1)");
     dt_section s = section(5, 0.5, 0.2, 0.01, 0.02, 0.7, 1.0);
     dt_mode m[2];
     int n;
     dt_status st = dt_modes_tuned(&s, &a, 0, m, &n);
-    tap_ok(t, st == DT_OK && n == 2, "tuned 2x2 with plate aerodynamics solves");
+    ok(st == DT_OK && n == 2, "tuned 2x2 with plate aerodynamics solves");
     double worst = 0;
     for (int i = 0; i < n; i++)
         worst = fmax(worst, residual_tuned(&s, &a, &m[i]));
-    tap_ok(t, worst < 1e-12, "tuned eigenpairs satisfy physics.md §3 equations (residual %.2g)", worst);
+    ok(worst < 1e-12, "tuned eigenpairs satisfy physics.md §3 equations (residual %.2g)", worst);
 
     /* structurally detuned sets, arbitrary (non-symmetric) influence coefficients */
     dt_structure sd;
@@ -163,11 +163,11 @@ static void test_residuals(tap_state *t)
                                     cexp(I * (0.7 * on + 1.3 * q + 2.1 * set + 0.2));
     dt_mode m4[4];
     st = dt_modes_detuned(&sd, &inf, 0, m4, &n);
-    tap_ok(t, st == DT_OK && n == 4, "detuned 4x4 solves");
+    ok(st == DT_OK && n == 4, "detuned 4x4 solves");
     worst = 0;
     for (int i = 0; i < n; i++)
         worst = fmax(worst, residual_detuned(&sd, &inf, &m4[i]));
-    tap_ok(t, worst < 1e-12, "detuned eigenpairs satisfy the literal 4x4 equations (residual %.2g)",
+    ok(worst < 1e-12, "detuned eigenpairs satisfy the literal 4x4 equations (residual %.2g)",
            worst);
 }
 
@@ -190,7 +190,7 @@ static double set_distance(const double complex *a, const double complex *b, int
     return worst;
 }
 
-static void test_detuned_identity(tap_state *t)
+static void test_detuned_identity(void)
 {
     /* no aerodynamics, identical sets: each tuned eigenvalue twice */
     dt_section s = section(200, 0.5774, 0.1, 0.0025, 0.0025, 1.2, 1.0);
@@ -201,7 +201,7 @@ static void test_detuned_identity(tap_state *t)
     dt_modes_detuned(&st, NULL, 0, m4, &n4);
     double complex a[4] = { m2[0].Omega, m2[0].Omega, m2[1].Omega, m2[1].Omega };
     double complex b[4] = { m4[0].Omega, m4[1].Omega, m4[2].Omega, m4[3].Omega };
-    tap_ok(t, n4 == 4 && set_distance(a, b, 4) < 1e-12,
+    ok(n4 == 4 && set_distance(a, b, 4) < 1e-12,
            "in vacuo, identical sets: 4x4 eigenvalues = tuned 2x2 eigenvalues, each twice");
 
     /* no aerodynamics, different sets: the sets decouple */
@@ -216,7 +216,7 @@ static void test_detuned_identity(tap_state *t)
     double complex c[4] = { e[0].Omega, e[1].Omega, o[0].Omega, o[1].Omega };
     for (int i = 0; i < 4; i++)
         b[i] = m4[i].Omega;
-    tap_ok(t, set_distance(c, b, 4) < 1e-12,
+    ok(set_distance(c, b, 4) < 1e-12,
            "in vacuo, structurally detuned: 4x4 eigenvalues = union of each set's 2x2");
 
     /* eps = 0 identity with aerodynamics: plate provider and a phase-dependent model */
@@ -262,7 +262,7 @@ static void test_detuned_identity(tap_state *t)
                 double d = nu == n4 ? set_distance(u, v, n4) : INFINITY;
                 worst = fmax(worst, d);
             }
-            tap_ok(t, worst < 1e-9,
+            ok(worst < 1e-9,
                    "%s, %s: 4x4 at Phi = union of 2x2 at Phi/2 and Phi/2+180 (worst %.2g)",
                    prov[p].name, sdof ? "SDOF" : "coupled", worst);
         }
@@ -288,7 +288,7 @@ static void test_detuned_identity(tap_state *t)
             worst = fmax(worst, cabs(ro - eb * ref[q]) / cabs(ref[q]));
         }
     }
-    tap_ok(t, worst < 1e-12,
+    ok(worst < 1e-12,
            "adapter: [c^e]_Re(2b) + e^{ib}[c^o]_Re(2b) = tuned c(b), and R_o sees e^{ib} c(b) "
            "(worst %.2g)", worst);
 }
@@ -296,7 +296,7 @@ static void test_detuned_identity(tap_state *t)
 /* SDOF torsion is the limit of the coupled torsion mode for stiff bending:
  * the coupling enters through 1/(gamma_h^2 Omega - 1), so the difference falls
  * like 1/ratio^2. */
-static void test_sdof_limit(tap_state *t)
+static void test_sdof_limit(void)
 {
     dt_tuned_coefs a;
     plate_coefs(1.281, 1.0, 0.4, &a);
@@ -306,10 +306,10 @@ static void test_sdof_limit(tap_state *t)
     dt_mode sd[2];
     int n;
     dt_modes_tuned(&s, &a, 1, sd, &n);
-    tap_ok(t, n == 1 && sd[0].type == DT_TORSION && sd[0].nvec == 1, "SDOF tuned gives one torsion mode");
+    ok(n == 1 && sd[0].type == DT_TORSION && sd[0].nvec == 1, "SDOF tuned gives one torsion mode");
     /* closed form of the 1x1 problem: Omega = (mu r^2 + l_aa) / (mu r^2 (1 + 2i zeta)) */
     double mr2 = s.mu * s.r_alpha * s.r_alpha;
-    tap_cclose(t, sd[0].Omega, (mr2 + a.laa) / (mr2 * (1 + 2 * I * s.zeta_a)), 1e-13, 0,
+    tap_cclose(sd[0].Omega, (mr2 + a.laa) / (mr2 * (1 + 2 * I * s.zeta_a)), 1e-13, 0,
                "SDOF Omega closed form");
     for (int i = 0; i < 3; i++) {
         s.gamma_h = ratios[i];
@@ -318,9 +318,9 @@ static void test_sdof_limit(tap_state *t)
         int it = m[0].type == DT_TORSION ? 0 : 1;
         err[i] = cabs(m[it].omega - sd[0].omega) / cabs(sd[0].omega);
     }
-    tap_ok(t, err[2] < 1e-3, "coupled torsion -> SDOF at omega_h/omega_a = 40 (rel diff %.2g)", err[2]);
+    ok(err[2] < 1e-3, "coupled torsion -> SDOF at omega_h/omega_a = 40 (rel diff %.2g)", err[2]);
     double r1 = err[1] / err[0], r2 = err[2] / err[1];
-    tap_ok(t, r1 > 0.2 && r1 < 0.3 && r2 > 0.2 && r2 < 0.3,
+    ok(r1 > 0.2 && r1 < 0.3 && r2 > 0.2 && r2 < 0.3,
            "SDOF difference falls like 1/ratio^2 (ratios %.3f %.3f)", r1, r2);
     /* detuned SDOF = tuned SDOF (identical sets, plate): one value twice */
     dt_plate_ctx plate = { 1.281 };
@@ -331,12 +331,12 @@ static void test_sdof_limit(tap_state *t)
     dt_structure st = dt_structure_uniform(&s);
     dt_mode m4[4];
     dt_modes_detuned(&st, &inf, 1, m4, &n);
-    tap_ok(t, n == 2 && cabs(m4[0].Omega - sd[0].Omega) < 1e-12 &&
+    ok(n == 2 && cabs(m4[0].Omega - sd[0].Omega) < 1e-12 &&
                   cabs(m4[1].Omega - sd[0].Omega) < 1e-12 && m4[0].nvec == 2,
            "detuned SDOF with plate loads: tuned SDOF eigenvalue twice");
 }
 
-static void test_types(tap_state *t)
+static void test_types(void)
 {
     /* With inertial coupling the lower mode of omega_h < omega_a is bending
      * and of omega_h > omega_a torsion; the rule compares mu|h|^2 with
@@ -349,7 +349,7 @@ static void test_types(tap_state *t)
         int n;
         dt_modes_tuned(&s, NULL, 0, m, &n);
         int want0 = ratios[i] < 1 ? DT_BENDING : DT_TORSION;
-        tap_ok(t, m[0].type == want0 && m[1].type != want0,
+        ok(m[0].type == want0 && m[1].type != want0,
                "ratio %.1f: lower mode is %s", ratios[i], want0 == DT_BENDING ? "bending" : "torsion");
         for (int j = 0; j < 2; j++) {
             double eb = cabs(m[j].vec[0]) * cabs(m[j].vec[0]);
@@ -358,46 +358,46 @@ static void test_types(tap_state *t)
                 consistent = 0;
         }
     }
-    tap_ok(t, consistent, "mode type agrees with mu|h/b|^2 vs mu r_a^2|alpha|^2 on the eigenvector");
+    ok(consistent, "mode type agrees with mu|h/b|^2 vs mu r_a^2|alpha|^2 on the eigenvector");
     /* near coincidence (ratio 1) the rule still splits the pair one each */
     dt_section s = section(100, 0.5774, 0.2, 0, 0, 1.0, 1.0);
     dt_mode m[2];
     int n;
     dt_modes_tuned(&s, NULL, 0, m, &n);
-    tap_ok(t, m[0].type != m[1].type, "ratio 1: one bending and one torsion mode");
+    ok(m[0].type != m[1].type, "ratio 1: one bending and one torsion mode");
 }
 
-static void test_refusals(tap_state *t)
+static void test_refusals(void)
 {
     char msg[200];
     dt_section s = section(200, 0.5, 0.5, 0, 0, 1, 1);
-    tap_ok(t, dt_section_check(&s, msg, sizeof msg) == DT_EINVAL && strstr(msg, "xalpha"),
+    ok(dt_section_check(&s, msg, sizeof msg) == DT_EINVAL && strstr(msg, "xalpha"),
            "|x_alpha| >= r_alpha refused with a message naming xalpha");
     s = section(0, 0.5, 0.1, 0, 0, 1, 1);
-    tap_ok(t, dt_section_check(&s, msg, sizeof msg) == DT_EINVAL && strstr(msg, "mu"),
+    ok(dt_section_check(&s, msg, sizeof msg) == DT_EINVAL && strstr(msg, "mu"),
            "mu = 0 refused");
     dt_structure st = dt_structure_uniform(&(dt_section){ 200, 0.5, 0.1, 0, 0, 1, 1 });
     st.set[1].zeta_a = -1;
-    tap_ok(t, dt_structure_check(&st, msg, sizeof msg) == DT_EINVAL && strstr(msg, "odd"),
+    ok(dt_structure_check(&st, msg, sizeof msg) == DT_EINVAL && strstr(msg, "odd"),
            "odd-set error names the set");
     dt_mode m[2];
     int n = 7;
     dt_tuned_coefs bad = { NAN, 0, 0, 0 };
-    dt_section ok = section(200, 0.5, 0.1, 0, 0, 1, 1);
-    tap_ok(t, dt_modes_tuned(&ok, &bad, 0, m, &n) == DT_EINVAL && n == 0,
+    dt_section sane = section(200, 0.5, 0.1, 0, 0, 1, 1);
+    ok(dt_modes_tuned(&sane, &bad, 0, m, &n) == DT_EINVAL && n == 0,
            "non-finite coefficients refused");
 }
 
 int main(void)
 {
+    tap_plan(42);    /* every test below, fixed: one that drops out fails the plan */
     gsl_set_error_handler_off();   /* the core returns statuses, never aborts */
-    tap_state t = { 0, 0 };
-    test_uncoupled(&t);
-    test_coupled_closed_form(&t);
-    test_residuals(&t);
-    test_detuned_identity(&t);
-    test_sdof_limit(&t);
-    test_types(&t);
-    test_refusals(&t);
-    return tap_done(&t);
+    test_uncoupled();
+    test_coupled_closed_form();
+    test_residuals();
+    test_detuned_identity();
+    test_sdof_limit();
+    test_types();
+    test_refusals();
+    return done_testing();
 }

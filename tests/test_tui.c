@@ -258,6 +258,7 @@ static void test_live(void)
 
 int main(void)
 {
+    tap_plan(34);    /* every test below, fixed: one that drops out fails the plan */
     gsl_set_error_handler_off();
     test_chart();
     test_steps();
