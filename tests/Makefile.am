@@ -39,6 +39,7 @@ AM_TESTS_ENVIRONMENT = \
 	DETUNE_DATADIR='$(abs_top_srcdir)'; export DETUNE_DATADIR; \
 	TESTS_SRCDIR='$(abs_srcdir)'; export TESTS_SRCDIR; \
 	TOP_SRCDIR='$(abs_top_srcdir)'; export TOP_SRCDIR; \
+	DETUNE_PKGDATADIR='$(pkgdatadir)'; export DETUNE_PKGDATADIR; \
 	DETUNE_TMUX='$(TMUX)'; export DETUNE_TMUX; \
 	DETUNE_GROFF='$(GROFF)'; export DETUNE_GROFF;
 

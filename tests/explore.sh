@@ -7,6 +7,7 @@
 # root locus as text without a display; and without a terminal the explorer
 # is refused with a message.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+plan 53    # fixed: a test that drops out fails the plan
 
 # ---- without a terminal (no tmux needed) ----
 run -e explore
@@ -20,9 +21,7 @@ expect 0 "help explore explains the keys" "Ctrl-C" ""
 
 TMUX_BIN=${DETUNE_TMUX:-$(command -v tmux)}
 if [ -z "$TMUX_BIN" ] || [ ! -x "$TMUX_BIN" ]; then
-    echo "# tmux is not installed: the terminal tests are skipped"
-    finish
-    exit $?
+    skip_rest tmux "tmux is not installed"
 fi
 unset TMUX
 SOCK="detune-explore-$$"
@@ -256,7 +255,7 @@ if command -v gnuplot >/dev/null 2>&1; then
     wait_for 'root locus drawn: [0-9]+ modes'
     ok $? "... any key returns to the explorer" "$(screen)"
 else
-    echo "# gnuplot is not installed: the plot key is not tested"
+    skip 2 gnuplot "gnuplot is not installed" "p draws the root locus as text"
 fi
 keys '?'
 wait_for 'detune explorer: help' && screen | grep -Eq 'q, Esc, Ctrl-C'

@@ -1,6 +1,7 @@
 # files.sh — command files: overlong lines, binary garbage, quotes, nesting,
 # load from the examples, and save -> load restoring every parameter exactly.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+plan 32    # fixed: a test that drops out fails the plan
 cd "$SCRATCH" || exit 1
 
 # Overlong lines: refused with FILE:LINE, never a crash.

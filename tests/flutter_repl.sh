@@ -5,6 +5,7 @@
 # back with the session intact (the next commands run normally).
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tmux.sh"
+plan 10    # fixed: a test that drops out fails the plan
 
 T=sweep
 # wide enough that a CSV row of sweep does not wrap

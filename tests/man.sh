@@ -4,15 +4,26 @@
 MAN="$TOP_SRCDIR/man/detune.1"
 GROFF_BIN=${DETUNE_GROFF:-$(command -v groff)}
 
+# The commands and parameters, as the help index lists them (from the
+# command and parameter tables), and the help files: the plan is made of
+# them, and their counts are checked below.
+run -e help
+index=$OUT
+commands=$(sed -n '/^Commands/,/^$/p' <<<"$index" | awk 'NR > 1 && NF { print $1 }' | tr -d '[]')
+params=$(sed -n '/^Parameters/,/^$/p' <<<"$index" | tail -n +2)
+helpfiles=$(ls "$TOP_SRCDIR"/help/*.txt)
+ncommands=$(wc -w <<<"$commands") nparams=$(wc -w <<<"$params") nhelp=$(wc -w <<<"$helpfiles")
+# 2 groff, 10 sections, 3 index, 4 per command, 2 per parameter, 1 per help
+# file, 3 on where the help files are found
+plan $((2 + 10 + 3 + 4 * ncommands + 2 * nparams + nhelp + 3))
+
 if [ -n "$GROFF_BIN" ] && [ -x "$GROFF_BIN" ]; then
     warnings=$("$GROFF_BIN" -man -ww -z "$MAN" 2>&1)
     ok $(( $? != 0 )) "groff -man -ww -z exits 0" "$warnings"
     [ -z "$warnings" ]
     ok $? "... with no warning" "$warnings"
 else
-    echo "ok 1 # SKIP groff is not installed"
-    echo "ok 2 # SKIP groff is not installed"
-    tap_n=2
+    skip 2 groff "groff is not installed" "groff -man -ww -z"
 fi
 
 for section in NAME SYNOPSIS DESCRIPTION OPTIONS COMMANDS 'EXIT STATUS' ENVIRONMENT FILES EXAMPLES 'SEE ALSO'; do
@@ -20,12 +31,12 @@ for section in NAME SYNOPSIS DESCRIPTION OPTIONS COMMANDS 'EXIT STATUS' ENVIRONM
     ok $? "the manual has a $section section"
 done
 
-# The commands, as the help index lists them (from the command table).
-run -e help
+# The commands (the last run is still `help`).
 expect 0 "help prints the index" '^Commands' '^$'
-commands=$(sed -n '/^Commands/,/^$/p' <<<"$OUT" | awk 'NR > 1 && NF { print $1 }' | tr -d '[]')
-[ "$(wc -w <<<"$commands")" -ge 9 ]
-ok $? "the index lists the commands" "$OUT"
+[ "$ncommands" -ge 9 ]
+ok $? "the index lists the commands ($ncommands)" "$index"
+[ "$nparams" -ge 20 ] && [ "$nhelp" -ge "$ncommands" ]
+ok $? "the index lists the parameters ($nparams), and there are help files ($nhelp)" "$index" "$helpfiles"
 # tp_heads SECTION: the heading line of every .TP item of that section.
 tp_heads() {
     sed -n "/^\.SH $1/,/^\.SH /p" "$MAN" | awk 'tp { print; tp = 0 } /^\.TP/ { tp = 1 }'
@@ -51,8 +62,7 @@ for c in $commands; do
     ok $? "README.md's command list has $c"
 done
 
-# The parameters, as the help index lists them (from the parameter table).
-params=$(sed -n '/^Parameters/,/^$/p' <<<"$OUT" | tail -n +2)
+# The parameters.
 man_params=$(tp_heads PARAMETERS)
 for p in $params; do
     heads_name "$p" <<<"$man_params"
@@ -65,7 +75,7 @@ for p in $params; do
 done
 
 # Every help file is installed (listed in help/Makefile.am).
-for f in "$TOP_SRCDIR"/help/*.txt; do
+for f in $helpfiles; do
     grep -q "$(basename "$f")" "$TOP_SRCDIR/help/Makefile.am"
     ok $? "help/$(basename "$f") is installed"
 done
@@ -75,15 +85,23 @@ DETUNE_DATADIR=/nonexistent run -e 'help files'
 expect 1 "help files missing: a message names the folder looked in" '^$' "not in /nonexistent/help \(set DETUNE_DATADIR\?\)"
 DETUNE_DATADIR=/nonexistent run -e 'help set'
 expect 0 "help on a command without its file warns" '^se\[t\]' 'warning: no help file /nonexistent/help/set\.txt'
+# Without DETUNE_DATADIR: an in-tree build finds help/ beside its src/; an
+# out-of-tree one (CI's sanitizer run, distcheck) looks in the folder it is
+# installed to, $(pkgdatadir): it finds help/ there once installed, and says
+# that is where it looked before.
+saved=$DETUNE_DATADIR
+unset DETUNE_DATADIR
+run -e 'help files'
+export DETUNE_DATADIR=$saved
 if [ "$(cd "$(dirname "$DETUNE")/.." && pwd -P)" = "$(cd "$TOP_SRCDIR" && pwd -P)" ]; then
-    saved=$DETUNE_DATADIR
-    unset DETUNE_DATADIR
-    run -e 'help files'
-    export DETUNE_DATADIR=$saved
     expect 0 "an in-tree build finds help/ beside its src/ without DETUNE_DATADIR" '^Command files' '^$'
+elif [ -z "${DETUNE_PKGDATADIR:-}" ]; then
+    ok 1 "an out-of-tree build: make check sets DETUNE_PKGDATADIR"
+elif [ -f "$DETUNE_PKGDATADIR/help/files.txt" ]; then
+    expect 0 "an out-of-tree build finds help/ in $DETUNE_PKGDATADIR, where it is installed" '^Command files' '^$'
 else
-    tap_n=$((tap_n + 1))
-    echo "ok $tap_n # SKIP an out-of-tree build finds help/ only through DETUNE_DATADIR or once installed"
+    expect 1 "an out-of-tree build, not yet installed, looks for help/ in $DETUNE_PKGDATADIR" '^$' \
+        "not in ${DETUNE_PKGDATADIR//./\\.}/help \\(set DETUNE_DATADIR\\?\\)"
 fi
 
 finish

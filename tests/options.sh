@@ -1,6 +1,7 @@
 # options.sh — the command line: --help, --version, bad options, -e, files,
 # '-' and standard input, exit statuses, errors on stderr.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+plan 35    # fixed: a test that drops out fails the plan
 cd "$SCRATCH" || exit 1
 
 run --help
@@ -85,6 +86,8 @@ if [ -w /dev/full ]; then
     "$DETUNE" -e 'show all' >/dev/full 2>"$SCRATCH/err"
     RC=$? ERR=$(cat "$SCRATCH/err") OUT=''
     expect 1 "results that cannot be written make the run fail" '' '^detune: write error'
+else
+    skip 1 "" "/dev/full is not writable here" "results that cannot be written make the run fail"
 fi
 
 finish

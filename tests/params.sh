@@ -2,6 +2,7 @@
 # every parameter with units, per-set (structural detuning) values, and
 # refusals that exit 1 naming the place, the parameter, the value and the range.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+plan 69    # fixed: a test that drops out fails the plan
 cd "$SCRATCH" || exit 1
 
 # The defaults of the brief: Cascade B and the seed's typical section.

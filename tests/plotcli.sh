@@ -5,16 +5,13 @@
 # user's labels, bad arguments, the data-file fallback without gnuplot, and
 # that a title or file name can never make gnuplot run anything.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+plan 87    # fixed: a test that drops out fails the plan
 cd "$SCRATCH" || exit 1
 
 GNUPLOT=$(command -v gnuplot)
 # skip_n N REASON: N skipped tests (what needs a real gnuplot).
 skip_n() {
-    local i
-    for ((i = 0; i < $1; i++)); do
-        tap_n=$((tap_n + 1))
-        echo "ok $tap_n # SKIP $2"
-    done
+    skip "$1" gnuplot "$2"
 }
 # has_line_with WORD...: some line of OUT holds every WORD in this order.
 has_line_with() {

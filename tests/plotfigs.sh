@@ -4,9 +4,9 @@
 # a real share of non-white pixels, and curves drawn in the house colours.
 # The pictures stay in tests/figures/ of the build tree for a look.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
-GNUPLOT=$(command -v gnuplot) || skip_all "gnuplot is not installed"
+GNUPLOT=$(command -v gnuplot) || skip_all gnuplot "gnuplot is not installed"
 PROBE=${PNG_PROBE:-$PWD/png_probe}
-[ -x "$PROBE" ] || skip_all "png_probe is not built"
+[ -x "$PROBE" ] || { echo "Bail out! png_probe is not built (make check builds it)"; exit 1; }
 FIGS=$PWD/figures
 mkdir -p "$FIGS" && cd "$FIGS" || exit 1
 rm -f fig*.png
@@ -19,7 +19,11 @@ pixels() {
 }
 
 examples=$(ls "$TOP_SRCDIR"/examples/fig*.dt)
-[ "$(wc -w <<<"$examples")" -ge 10 ]
+nexamples=$(wc -w <<<"$examples")
+# one test of the list, four per example; the list's length is itself
+# checked (the seed has ten figure examples)
+plan $((1 + 4 * nexamples))
+[ "$nexamples" -ge 10 ]
 ok $? "the seed-figure examples are there" "$examples"
 for f in $examples; do
     name=$(basename "$f" .dt)

@@ -3,7 +3,8 @@
 # with the session going on, and a dumb-terminal figure drawn at the prompt.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tmux.sh"
-command -v gnuplot >/dev/null || skip_all "gnuplot is not installed"
+command -v gnuplot >/dev/null || skip_all gnuplot "gnuplot is not installed"
+plan 8    # fixed: a test that drops out fails the plan
 
 T=plot
 tm new-session -d -s "$T" -x 120 -y 50 \

@@ -4,6 +4,7 @@
 # kept across two sessions in $XDG_STATE_HOME/detune/history.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tmux.sh"
+plan 20    # fixed: a test that drops out fails the plan
 echo 'show k' >rotorfile.dt
 
 # start [ENV-ARG]... -- [DETUNE-ARG]...: detune in a new tmux session (a

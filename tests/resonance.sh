@@ -6,6 +6,7 @@
 # quotes for Cascade B must appear; and `resonance at K` must give back the
 # phase of each k_res.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+plan 22    # fixed: a test that drops out fails the plan
 cd "$SCRATCH" || exit 1
 
 M=1.281 XI=63.4 SIGMA=1.497 N=12

@@ -1,13 +1,19 @@
-# tap.sh — sourced by the test scripts: TAP output (ok / not ok lines and a
-# closing plan), a scratch folder removed at exit, and `run`, which runs
+# tap.sh — sourced by the test scripts: TAP output (a plan, ok / not ok
+# lines, skips), a scratch folder removed at exit, and `run`, which runs
 # detune capturing its standard output, standard error and exit status.
 # make check sets DETUNE (the program) and DETUNE_DATADIR (help, examples).
+#
+# Plans are fixed: `plan N` before the tests, and `finish` fails unless
+# exactly N ran (a test that drops out leaves a trace).  A skip names what
+# the skipped tests need (gnuplot, tmux, groff); when that is a word of
+# $DETUNE_REQUIRE (CI lists there what it installs), the skip is a failure.
 
 : "${DETUNE:?DETUNE must name the detune program (make check sets it)}"
 : "${TOP_SRCDIR:=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}"
 
 tap_n=0
 tap_failed=0
+tap_planned=
 SCRATCH=$(mktemp -d "${TMPDIR:-/tmp}/detune-test.XXXXXX")
 trap 'rm -rf "$SCRATCH"' EXIT
 
@@ -27,8 +33,50 @@ ok() {
     fi
 }
 
+# plan N: N tests follow.
+plan() {
+    tap_planned=$1
+    echo "1..$1"
+}
+
+# required NEED: NEED is a word of $DETUNE_REQUIRE.
+required() {
+    [ -n "$1" ] && [[ " ${DETUNE_REQUIRE//,/ } " == *" $1 "* ]]
+}
+
+# skip N NEED REASON [DESCRIPTION]: N skipped tests ("" for NEED when
+# nothing CI provides would make them run).
+skip() {
+    local n=$1 need=$2 why=$3 desc=${4:-skipped} i
+    for ((i = 0; i < n; i++)); do
+        tap_n=$((tap_n + 1))
+        if required "$need"; then
+            tap_failed=$((tap_failed + 1))
+            echo "not ok $tap_n - $desc (skipped, but DETUNE_REQUIRE names $need: $why)"
+        else
+            echo "ok $tap_n - $desc # SKIP $why"
+        fi
+    done
+}
+
+# skip_rest NEED REASON: skip what remains of the plan, and finish.
+skip_rest() {
+    [ -n "$tap_planned" ] || { echo "Bail out! skip_rest without a plan"; exit 1; }
+    skip $((tap_planned - tap_n)) "$1" "$2"
+    finish
+    exit $?
+}
+
+# skip_all [NEED] REASON: the whole test skipped (before any plan).
 skip_all() {
-    echo "1..0 # SKIP $1"
+    local need= why=$1
+    [ $# -ge 2 ] && need=$1 why=$2
+    if required "$need"; then
+        echo "1..1"
+        echo "not ok 1 - skipped, but DETUNE_REQUIRE names $need: $why"
+        exit 1
+    fi
+    echo "1..0 # SKIP $why"
     exit 0
 }
 
@@ -63,7 +111,14 @@ expect() {
     ok $good "$desc" "want status $status, stdout ~ /$out_re/, stderr ~ /$err_re/" "$(result)"
 }
 
+# finish: the plan (when none was declared; test scripts declare one) and
+# the status: 0 when every test passed and the plan was kept.
 finish() {
-    echo "1..$tap_n"
+    if [ -z "$tap_planned" ]; then
+        echo "1..$tap_n"
+    elif [ "$tap_n" -ne "$tap_planned" ]; then
+        echo "# planned $tap_planned tests but ran $tap_n"
+        return 1
+    fi
     [ "$tap_failed" -eq 0 ]
 }

@@ -7,7 +7,7 @@
 #   keys KEYS...          type into session $T
 #   wait_for ERE [SECS]   until the screen of $T matches (10 s by default)
 TMUX_BIN=${DETUNE_TMUX:-$(command -v tmux)}
-[ -n "$TMUX_BIN" ] && [ -x "$TMUX_BIN" ] || skip_all "tmux is not installed"
+[ -n "$TMUX_BIN" ] && [ -x "$TMUX_BIN" ] || skip_all tmux "tmux is not installed"
 unset TMUX
 SOCK="detune-$(basename "$0" .sh)-$$"
 tm() { "$TMUX_BIN" -L "$SOCK" -f /dev/null "$@"; }
