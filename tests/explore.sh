@@ -137,8 +137,8 @@ wait_for '^detune> ?$'
 ok $? "q returns to the REPL prompt" "$(screen)"
 screen | grep -Eq 'explore: kept mach = 1.3, ratio = 0.6'
 ok $? "... which names the parameters kept" "$(screen)"
-screen | grep -Eq 'detune explorer'
-ok $((! $?)) "... and the explorer's screen is gone (the REPL's lines are back)" "$(screen)"
+lacks 'detune explorer' "$(screen)"
+ok $? "... and the explorer's screen is gone (the REPL's lines are back)" "$(screen)"
 keys 'show ratio mach detuning' Enter
 wait_for '^detuning +0 ' && screen | grep -Eq '^ratio +0\.6 ' && screen | grep -Eq '^mach +1\.3 '
 ok $? "show reports ratio 0.6 and mach 1.3 after the explorer" "$(screen)"
@@ -214,8 +214,8 @@ for sig in TERM SEGV ABRT; do
     sleep 0.3
     same_stty "sig$sig"
     ok $? "... with the terminal modes restored" "$(diff "$SCRATCH/sig$sig.before" "$SCRATCH/sig$sig.after")"
-    screen | grep -Eq 'detune explorer'
-    ok $((! $?)) "... and the explorer's screen gone" "$(screen)"
+    lacks 'detune explorer' "$(screen)"
+    ok $? "... and the explorer's screen gone" "$(screen)"
 done
 
 # ---- keys while k_f is being computed ----

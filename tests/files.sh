@@ -8,8 +8,8 @@ cd "$SCRATCH" || exit 1
 { echo 'show k'; printf 'set k 1 %05000d\n' 0; echo 'show mach'; } >long.dt
 run long.dt
 expect 1 "a line over 4096 bytes is refused with FILE:LINE" '^k ' '^detune: long\.dt:2: the line is longer than 4096 bytes'
-grep -q mach <<<"$OUT"
-ok $((! $?)) "... and the run stops there" "$(result)"
+lacks mach "$OUT"
+ok $? "... and the run stops there" "$(result)"
 head -c 100000 /dev/zero | tr '\0' 'x' >huge.dt
 run huge.dt
 expect 1 "a 100 kB line without a newline is refused" '^$' 'huge\.dt:1: the line is longer'
@@ -60,8 +60,8 @@ printf 'show k\nset k -2\n' >inner.dt
 printf 'set k 3\nload inner.dt\nshow mach\n' >outer.dt
 run outer.dt
 expect 1 "an error in a loaded file names that file's line" '^k +3 ' '^detune: inner\.dt:2: k = -2'
-grep -q mach <<<"$OUT"
-ok $((! $?)) "... and the outer file stops too" "$(result)"
+lacks mach "$OUT"
+ok $? "... and the outer file stops too" "$(result)"
 printf 'load self.dt\n' >self.dt
 run self.dt
 expect 1 "a file that loads itself is stopped" '^$' 'nested more than 16 deep'

@@ -39,12 +39,12 @@ run --execute='show k'
 expect 0 "--execute=CMD is -e CMD" '^k +1 ' '^$'
 run -e 'show k' -e 'set k -1' -e 'show mach'
 expect 1 "a failing second -e names -e:2 and stops the run" '^k +1 ' '^detune: -e:2: k = -1'
-grep -q mach <<<"$OUT"
-ok $((! $?)) "nothing after the failing -e ran" "$(result)"
+lacks mach "$OUT"
+ok $? "nothing after the failing -e ran" "$(result)"
 run -e 'show k; set k -1; show mach'
 expect 1 "a failure stops the rest of the line" '^k ' 'k = -1'
-grep -q mach <<<"$OUT"
-ok $((! $?)) "... so 'show mach' did not run" "$(result)"
+lacks mach "$OUT"
+ok $? "... so 'show mach' did not run" "$(result)"
 run -e 'show kk'
 expect 1 "errors go to stderr, not stdout" '^$' 'unknown parameter'
 
@@ -57,8 +57,8 @@ expect 0 "-e runs after the files" '^k +2 ' '^$'
 printf 'show k\nset k 3\nset mach 0.9\nshow mach\n' >bad.dt
 run bad.dt two.dt
 expect 1 "a failing file names FILE:LINE" '^k +1 ' '^detune: bad\.dt:3: mach = 0\.9'
-grep -q mach <<<"$OUT"
-ok $((! $?)) "the rest of a failing file and the later files do not run" "$(result)"
+lacks mach "$OUT"
+ok $? "the rest of a failing file and the later files do not run" "$(result)"
 run missing.dt
 expect 1 "a missing FILE exits 1" '^$' "cannot open 'missing\.dt'"
 printf 'show k\nquit\nset k -1\n' >quit.dt

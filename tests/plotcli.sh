@@ -128,7 +128,7 @@ if [ -n "$GNUPLOT" ]; then
     ok $? "locus: Re tick labels along the x axis" "$OUT"
     run -e 'set terminal dumb; plot locus 0.8 1.6 0.1 bending'
     expect 0 "plot locus ... bending draws only bending modes" 'k = 0\.8\.\.\.1\.6, bending' '^$'
-    ! grep -Eq 'torsion +t' <<<"$OUT"
+    lacks 'torsion +t' "$OUT"
     ok $? "... with no torsion entry" "$OUT"
 
     run -e 'set terminal dumb; plot kf 0.2 2 0.2'

@@ -87,14 +87,14 @@ ok $? "quit leaves the session with status 0" "$(screen)"
 hist="$XDG_STATE_HOME/detune/history"
 [ -f "$hist" ] && grep -qx 'set k 2.5' "$hist" && grep -q '^show stagger *$' "$hist"
 ok $? "the history is kept in \$XDG_STATE_HOME/detune/history" "$(cat "$hist" 2>&1)"
-[ "$(grep -c 'set k 3' "$hist")" -eq 0 ]
+lacks 'set k 3' "$(cat "$hist")"
 ok $? "... without the line dropped by Ctrl-C" "$(cat "$hist")"
 
 # A second session recalls the first one's lines.
 start "HOME='$HOME'" "XDG_STATE_HOME='$XDG_STATE_HOME'" -- -q
 line_is 'detune> '
-screen | grep -q 'flutter analysis'
-ok $((! $?)) "-q: no banner" "$(screen)"
+lacks 'flutter analysis' "$(screen)"
+ok $? "-q: no banner" "$(screen)"
 keys Up Up
 line_is 'detune> set k 2.5'
 ok $? "Up Up in a new session recalls 'set k 2.5' from the last one" "$(screen)"

@@ -53,8 +53,9 @@ run -e 'set format csv; resonance'
 expect 0 "resonance in CSV runs" '' '^$'
 [ "$(head -n 1 <<<"$OUT")" = "phase_deg,k_res" ]
 ok $? "the CSV header is phase_deg,k_res" "$OUT"
-tail -n +2 <<<"$OUT" | grep -Evq '^[0-9.e+-]+,[0-9.e+-]+$'
-ok $((! $?)) "nothing but the table on stdout" "$OUT"
+rows=$(tail -n +2 <<<"$OUT")
+[ -n "$rows" ] && ! grep -Evq '^[0-9.e+-]+,[0-9.e+-]+$' <<<"$rows"
+ok $? "nothing but the table on stdout (and a table there)" "$OUT"
 complaints=$(check_rows 1 0.5 2 <<<"$OUT")
 [ -z "$complaints" ]
 ok $? "tuned Cascade B: every row is a cut-off, and every cut-off in krange is listed" "$complaints"

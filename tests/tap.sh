@@ -80,6 +80,12 @@ skip_all() {
     exit 0
 }
 
+# lacks ERE TEXT: TEXT is not blank and no line of it matches ERE — an
+# inverted grep that also proves there was output to search.
+lacks() {
+    grep -q '[^[:space:]]' <<<"$2" && ! grep -Eq -- "$1" <<<"$2"
+}
+
 # run [ARG]...: detune with stdin from /dev/null; sets OUT, ERR, RC.
 run() {
     run_in /dev/null "$@"
