@@ -31,6 +31,9 @@ digits_ok() {
             END { exit !(n > 0 && good >= 0.9 * n) }' || return 1
     done
 }
+# Tolerances: 1e-9 where two commands print the same number (at least 10
+# significant digits, checked), so only the printing rounds; the k_f pin
+# below is a regression check (see there).
 num_close() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
 
 B='cascade B; set format csv'
@@ -81,6 +84,11 @@ expect 0 "flutter runs quietly when k_f exists" '' '^$'
 csv_shape 6 "$FH"
 ok $? "flutter: one CSV table, header $FH" "$(result)"
 kf=$(column 1 | head -n 1)
+# Regression pin, not physics: k_f = 1.1825 is this program's own output
+# (2026-12); +-0.002 is a tenth of the resonance band (resband 0.02), so a
+# change of the boundary's kind or phase shows while small changes of the
+# aerodynamics do not.  Regenerate it when the aerodynamics change with:
+#   detune -e "$B; set xalpha -0.1 ratio 1.4; flutter"   (first row, kf)
 num_close "$kf" 1.1825 0.002 && [ "$(column 6 | head -n 1)" = 1 ] &&
     [ "$(column 3 | head -n 1)" = bending ] && [ "$(column 4 | head -n 1)" = 330 ]
 ok $? "flutter: x_alpha -0.1, ratio 1.4: k_f = $kf, bending at 330, resonance-driven" "$(result)"

@@ -53,8 +53,8 @@ run -e 'set format csv; resonance'
 expect 0 "resonance in CSV runs" '' '^$'
 [ "$(head -n 1 <<<"$OUT")" = "phase_deg,k_res" ]
 ok $? "the CSV header is phase_deg,k_res" "$OUT"
-rows=$(tail -n +2 <<<"$OUT")
-[ -n "$rows" ] && ! grep -Evq '^[0-9.e+-]+,[0-9.e+-]+$' <<<"$rows"
+table=$(tail -n +2 <<<"$OUT")
+[ -n "$table" ] && ! grep -Evq '^[0-9.e+-]+,[0-9.e+-]+$' <<<"$table"
 ok $? "nothing but the table on stdout (and a table there)" "$OUT"
 complaints=$(check_rows 1 0.5 2 <<<"$OUT")
 [ -z "$complaints" ]
@@ -66,6 +66,7 @@ ok $? "k_res carries at least 10 significant digits" "$OUT"
 
 # physics.md §3 for Cascade B: beta = 210 near k = 1.00, 180 and 330 near
 # 1.20, 150 near 1.40.
+# (0.01: physics.md gives these k to two decimals)
 for pair in 210:1.00 180:1.20 330:1.20 150:1.40; do
     beta=${pair%:*} k=${pair#*:}
     awk -F, -v b="$beta" -v k="$k" 'NR > 1 && $1 == b && ($2 - k) ^ 2 < 0.01 ^ 2 { f = 1 } END { exit !f }' <<<"$OUT"
@@ -79,6 +80,8 @@ while IFS=, read -r beta k; do
     run -e "set format csv; resonance at $k"
     awk -F, -v b="$beta" 'NR > 1 { d = $2 - b; if (d > 180) d -= 360; if (d < -180) d += 360
                                    if (d * d < 1e-12) f = 1 } END { exit !f }' <<<"$OUT" ||
+        # (|d| < 1e-6 deg: k_res is printed with 10+ digits, so the phase
+        # comes back to within the printing's rounding)
         bad+="k $k: $OUT"$'\n'
 done < <(tail -n +2 <<<"$rows")
 [ -z "$bad" ]
@@ -86,6 +89,7 @@ ok $? "'resonance at k_res' lists the phase of every row" "$bad"
 
 run -e 'set format csv; resonance at'
 expect 0 "resonance at (the current k = 1) runs" '^k,phase_deg$' '^$'
+# (2 deg: physics.md gives 209.7 and 335.0, rounded here to 210 and 335)
 awk -F, 'NR > 1 && ($2 - 210) ^ 2 < 4 { a = 1 } NR > 1 && ($2 - 335) ^ 2 < 4 { b = 1 } END { exit !(a && b) }' <<<"$OUT"
 ok $? "at k = 1 Cascade B resonates near beta 210 and 335 degrees (physics.md §2)" "$OUT"
 

@@ -171,6 +171,7 @@ static void test_set_values(void)
         ok(rc == 0 && strcmp(buf, cases[i].want) == 0, "'%s' gives %s = '%s' (got '%s' %s)",
            cases[i].line, cases[i].name, cases[i].want, buf, msg);
     }
+    /* 1e-15: one conversion of 80 deg, rounding only */
     ok(fabs(S.p.cascade.stagger - 80 * M_PI / 180) < 1e-15, "stagger in the cascade is in radians");
 }
 

@@ -3,7 +3,27 @@
  * intervals, resonance windows and their flag, the chord smoothing of
  * k_f,main, the eps = 0 identity at the level of k_f, the range edges, hooks,
  * sweeps and cache reuse.  The aerodynamics are the exact isolated plate and
- * the phase-dependent influence model of synthetic.h.  Prints TAP. */
+ * the phase-dependent influence model of synthetic.h.  Prints TAP.
+ *
+ * Tolerances and their reasons:
+ *   1e-4 on an edge against a brute-force crossing: ktol = 1e-4, the
+ *     search's promise for every edge (the brute force bisects to 1e-5 or
+ *     1e-6, well inside it); 2e-4 between two searches, each within ktol;
+ *     2e-5 for ktol = 1e-7 against the 1e-5 brute force (its step, twice).
+ *   5e-4 below k_f: five ktol inside the interval, so surely unstable there.
+ *   1e-5 on the damping at k_f: within a ktol bracket of the crossing the
+ *     damping is at most ktol * |d damping / dk|, and 1e-5 allows slopes up
+ *     to 0.1 per unit k; 1e-3 on omega at k_f for the same reason (omega
+ *     moves by O(1) per unit k, times ktol, with margin).
+ *   0.005 for a resonance window: the synthetic dip's width is w = 0.003
+ *     (synthetic.h), so the window it opens lies within a few thousandths
+ *     of k_res.
+ *   1e-12 where only floating-point rounding separates the values (the
+ *     chord crossing is the same arithmetic; progress fractions are sums).
+ *   1e-3 for coupled -> SDOF at omega_h/omega_a = 16: the difference falls
+ *     like the inverse square of the ratio (test_structure), so from ratio
+ *     4 to 16 by 16; 1e-3 asks for at least a quarter of that fall from the
+ *     ratio-4 difference (4e-3 for this rotor). */
 #include <complex.h>
 #include <gsl/gsl_errno.h>
 #include <math.h>

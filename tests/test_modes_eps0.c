@@ -78,6 +78,7 @@ static double union_error(const dt_mode *alt, int nalt, const csv_mode *tuned, i
     double worst = 0;
     int partners = 0;
     for (int i = 0; i < ntuned; i++)
+        /* 1e-9 deg: phases printed with their digits, matched exactly */
         partners += fabs(tuned[i].phase - b1) < 1e-9 || fabs(tuned[i].phase - b2) < 1e-9;
     if (partners != nalt)
         return INFINITY;

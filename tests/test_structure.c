@@ -2,6 +2,14 @@
  * against closed forms, the equations of physics.md §3 written out literally,
  * the eps = 0 alternate-blade identity, the SDOF limit and the mode-type rule.
  * Prints TAP. */
+/* Tolerances and their reasons: 1e-12 to 1e-14 where the result is a closed
+ * form or an identity of the same arithmetic (2x2 and 4x4 eigenproblems in
+ * double precision, conditioned to O(1)); 1e-9 for the eps = 0 union, where
+ * the alternate-blade loads are rebuilt from the tuned ones with sums of
+ * exponentials; 2e-4 for the published plate values, which physics.md
+ * gives to 4 decimals; 1e-3 for the SDOF limit at omega_h/omega_a = 40,
+ * where the difference falls like 1/ratio^2 (checked by the ratios
+ * 0.2-0.3 of successive doublings, 1/4 in theory). */
 #include <complex.h>
 #include <gsl/gsl_errno.h>
 #include <math.h>

@@ -199,6 +199,7 @@ static void test_live(void)
     ok(L.have_point && L.least.damping == gmin,
        "the least-stable damping %.6g is the smallest of all %d modes", L.least.damping,
        L.nphases * L.nmodes);
+    /* 1e-12: 360 * 3 / 12 in floating point, rounding only */
     ok(fabs(L.phase_deg[3] - 90.0) < 1e-12, "phase 3 of 12 is beta = 90 deg");
     ok(dt_live_pending(&L) && L.state[0] == DT_KF_PENDING && L.state[1] == DT_KF_PENDING,
        "both k_f searches are pending after the first update");
