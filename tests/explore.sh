@@ -7,6 +7,7 @@
 # root locus as text without a display; and without a terminal the explorer
 # is refused with a message.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+plan 53    # fixed: a test that drops out fails the plan
 
 # ---- without a terminal (no tmux needed) ----
 run -e explore
@@ -20,9 +21,7 @@ expect 0 "help explore explains the keys" "Ctrl-C" ""
 
 TMUX_BIN=${DETUNE_TMUX:-$(command -v tmux)}
 if [ -z "$TMUX_BIN" ] || [ ! -x "$TMUX_BIN" ]; then
-    echo "# tmux is not installed: the terminal tests are skipped"
-    finish
-    exit $?
+    skip_rest tmux "tmux is not installed"
 fi
 unset TMUX
 SOCK="detune-explore-$$"
@@ -138,8 +137,8 @@ wait_for '^detune> ?$'
 ok $? "q returns to the REPL prompt" "$(screen)"
 screen | grep -Eq 'explore: kept mach = 1.3, ratio = 0.6'
 ok $? "... which names the parameters kept" "$(screen)"
-screen | grep -Eq 'detune explorer'
-ok $((! $?)) "... and the explorer's screen is gone (the REPL's lines are back)" "$(screen)"
+lacks 'detune explorer' "$(screen)"
+ok $? "... and the explorer's screen is gone (the REPL's lines are back)" "$(screen)"
 keys 'show ratio mach detuning' Enter
 wait_for '^detuning +0 ' && screen | grep -Eq '^ratio +0\.6 ' && screen | grep -Eq '^mach +1\.3 '
 ok $? "show reports ratio 0.6 and mach 1.3 after the explorer" "$(screen)"
@@ -215,8 +214,8 @@ for sig in TERM SEGV ABRT; do
     sleep 0.3
     same_stty "sig$sig"
     ok $? "... with the terminal modes restored" "$(diff "$SCRATCH/sig$sig.before" "$SCRATCH/sig$sig.after")"
-    screen | grep -Eq 'detune explorer'
-    ok $((! $?)) "... and the explorer's screen gone" "$(screen)"
+    lacks 'detune explorer' "$(screen)"
+    ok $? "... and the explorer's screen gone" "$(screen)"
 done
 
 # ---- keys while k_f is being computed ----
@@ -257,7 +256,7 @@ if command -v gnuplot >/dev/null 2>&1; then
     wait_for 'root locus drawn: [0-9]+ modes'
     ok $? "... any key returns to the explorer" "$(screen)"
 else
-    echo "# gnuplot is not installed: the plot key is not tested"
+    skip 2 gnuplot "gnuplot is not installed" "p draws the root locus as text"
 fi
 keys '?'
 wait_for 'detune explorer: help' && screen | grep -Eq 'q, Esc, Ctrl-C'

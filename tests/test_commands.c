@@ -171,6 +171,7 @@ static void test_set_values(void)
         ok(rc == 0 && strcmp(buf, cases[i].want) == 0, "'%s' gives %s = '%s' (got '%s' %s)",
            cases[i].line, cases[i].name, cases[i].want, buf, msg);
     }
+    /* 1e-15: one conversion of 80 deg, rounding only */
     ok(fabs(S.p.cascade.stagger - 80 * M_PI / 180) < 1e-15, "stagger in the cascade is in radians");
 }
 
@@ -404,6 +405,7 @@ static void test_completion(void)
 
 int main(void)
 {
+    tap_plan(115);    /* every test below, fixed: one that drops out fails the plan */
     start();
     test_command_table();
     test_param_table();
