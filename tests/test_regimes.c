@@ -94,32 +94,20 @@ static const geometry geoms[] = {
     { 70.0, 2.0, 1.5, "xi 70, solidity 2, M cos xi 0.51" },
 };
 enum { NGEOM = sizeof geoms / sizeof geoms[0] };
-/* The checks the current solver is known to fail (measured 2026-12-17,
- * before the aero.c fix; "G/K/CHECK", G the geometry's index).  They are
- * TODO tests: a failure among them is expected, and one that passes shows
- * as a passing TODO (XPASS, which fails make check) — the day the solver
- * meets its claim there, the entry is to be removed.  Every other failure
- * is a real one. */
+/* The checks the solver is known to fail (measured 2026-12-17 with the
+ * corrected leading-edge term, issue 9; "G/K/CHECK", G the geometry's index):
+ * k = 8 at M cos(xi) = 0.95, where the far field starts closest to the Mach
+ * cone and the default resolution is at its weakest, and one cross term of
+ * the detuned set at solidity 2.  They are TODO tests: a failure among them
+ * is expected, and one that passes shows as a passing TODO (XPASS, which
+ * fails make check) — the day the solver meets its claim there, the entry is
+ * to be removed.  Every other failure is a real one.  (19 entries measured
+ * before the fix, in 5 of them LAPACK failures, pass now and were removed.) */
 static const struct { const char *id, *evidence; } known_misses[] = {
-    { "0/2/tuned", "l_ah changes by 3.2e-4 with the resolution" },
-    { "0/2/alternate", "l_ah changes by 1.3e-3 with the resolution" },
-    { "0/8/alternate", "l_ah changes by 1.2e-4 with the resolution" },
-    { "3/8/tuned", "l_ah changes by 1.1e-4 with the resolution" },
-    { "7/0.5/alternate", "l_ha changes by 2.3e-4 with the resolution" },
-    { "7/8/alternate", "l_ha changes by 1.2e-4 with the resolution" },
-    { "9/0.5/average", "the average of l_ah misses the plate by 6.3e-4" },
-    { "11/0.5/tuned", "every coefficient changes by 1.5e-4 to 2e-4" },
-    { "11/0.5/alternate", "every coefficient changes by 7.7e-4 to 1.2e-3" },
-    { "11/0.5/near0.1", "every coefficient changes by 2.2e-3 to 2.7e-3" },
-    { "11/0.5/near0.5", "every coefficient changes by 1.1e-3 to 1.3e-3" },
-    { "11/0.5/near2", "every coefficient changes by 7.4e-4 to 8.4e-4" },
-    { "11/2/tuned", "every coefficient changes by 3e-4 to 7.4e-4" },
-    { "11/2/alternate", "every coefficient changes by 2.9e-4 to 5.1e-4" },
-    { "11/2/near0.1", "every coefficient changes by 1.1e-3 to 1.6e-3" },
-    { "11/2/near2", "every coefficient changes by 1e-4 to 1.9e-4" },
-    { "11/8/tuned", "l_ha changes by 1.1e-3 with the resolution" },
-    { "11/8/alternate", "l_ha changes by 8.9e-4 with the resolution" },
-    { "11/8/near2", "l_ha, l_ah, l_aa change by 2e-4 to 3.8e-4" },
+    { "1/8/tuned", "l_ah changes by 1.2e-4 with the resolution" },
+    { "1/8/alternate", "l_ah changes by 5.2e-4 with the resolution" },
+    { "1/8/near2", "l_ha, l_ah, l_aa change by 1.2e-4 to 1.6e-4" },
+    { "2/2/alternate", "l_ah changes by 1.4e-4 with the resolution" },
 };
 enum { NKNOWN = sizeof known_misses / sizeof known_misses[0] };
 
@@ -265,25 +253,21 @@ static int average_tests(void)
     return n;
 }
 
-/* A solver failure is a known defect for some extreme geometries (LAPACK
- * failure or running out of memory); it is recorded as a TODO test, not a
- * silent pass, so the day it is fixed shows. */
+/* A solver failure is a real failure: the corrected solver covers every
+ * geometry here (issue 12's domain). */
 static void report(int pass, dt_status st, double tol, const double w[4], const char *what,
                    const geometry *g, double k, const char *where, const char *check)
 {
     const char *todo = known_miss(g, k, check);
     if (st == DT_OK && todo) {
         printf("%sok %d - %s: %s, k %g%s: l_hh %.1e l_ha %.1e l_ah %.1e l_aa %.1e (tol %.0e) "
-               "# TODO known miss of the solver before the aero.c fix: %s\n", pass ? "" : "not ",
+               "# TODO known miss of the solver: %s\n", pass ? "" : "not ",
                ++tap_count, what, g->why, k, where, w[0], w[1], w[2], w[3], tol, todo);
         fflush(stdout);
         return;
     }
     if (st != DT_OK) {
-        printf("not ok %d - %s: %s, k %g%s: the solver fails (status %d) # TODO the solver "
-               "fails in this extreme geometry (%s)\n", ++tap_count, what, g->why, k, where,
-               (int)st, st == DT_ENOMEM ? "out of memory" : "LAPACK/linear solve failure");
-        fflush(stdout);
+        ok(0, "%s: %s, k %g%s: the solver fails (status %d)", what, g->why, k, where, (int)st);
         return;
     }
     ok(pass, "%s: %s, k %g%s: l_hh %.1e l_ha %.1e l_ah %.1e l_aa %.1e (tol %.0e)", what,

@@ -34,6 +34,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+
+
 enum { MAXPER = 2, MAXTAIL = 16, MAXU = 96, MAXNEAR = 256 };
 
 typedef struct {
@@ -54,6 +56,7 @@ typedef struct {
     int nu;                 /* Chebyshev points in chord separation u */
     double u[MAXU], ubary[MAXU];
     double complex *coef[2];   /* [nu][nterms] expansion coefficients in 1/nu */
+    int nterms;             /* terms of that expansion (tail_terms, more near the cone) */
     double hmax;            /* panel length for integrals of the far kernel along the chord */
     dt_upwash_tail ut;      /* the far images' LE upwash at the source LE, prepared per k */
     double *lw;             /* [inner(r)][nodes(s)][nu]: w_j l_l(t_k - x_j), so that the far
@@ -532,7 +535,17 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
         p->u[l] = cos(th);
         p->ubary[l] = (l % 2 ? -1.0 : 1.0) * sin(th);
     }
+    /* The fit in tau = nu0/nu on [0, 1] meets the kernel's singularity (the
+     * source chord reaching the Mach line) at tau = m, the margin in chords
+     * by which the first far image lies inside the cone; its error falls
+     * like m^{-terms}.  tail_terms serves m >= 1.43 (Cascade B); nearer the
+     * cone (M cos(xi) -> 1, m -> 1.25) the count grows to keep that level. */
+    double m = (p->N0 + p->b) * P * (sn - B * cs);
     int nt = a->res.tail_terms;
+    if (m < 1.43)
+        nt = (int)ceil(nt * log(1.43) / log(m));
+    if (nt > MAXTAIL) nt = MAXTAIL;
+    p->nterms = nt;
     double nu0 = p->N0 + p->b;
     double tau[MAXTAIL];
     for (int i = 0; i < nt; i++)
@@ -631,7 +644,7 @@ nomem:
 static dt_status tail_kernel(const dt_aero *a, const kstate *s, pair_op *p, double phase,
                              double complex *T, double complex *cf0)
 {
-    int nterms = a->res.tail_terms;
+    int nterms = p->nterms;
     /* the LE upwash: adaptive for a k that serves one phase, prepared once
      * for a k that serves several */
     dt_status st;
