@@ -2,6 +2,7 @@
  * resonance conditions (physics.md §2 and §6). */
 #include "cascade.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 
@@ -66,18 +67,30 @@ static void branch_factors(const dt_cascade *c, double f[2])
     f[1] = (d.m_t + r) / c->mach;
 }
 
-static int insert_sorted(double *v, int n, int max, double x)
+/* Branch b's resonances are k_m = (2 pi m - ph) f / len for the orders
+ * m = 1, 2, ... (the Floquet order is -m), increasing in m.  resonance_at
+ * gives k_m; order_count the number of orders with k_m <= kmax, counted in
+ * double precision (an integer type would overflow for an absurd kmax). */
+static double resonance_at(double f, double len, double ph, double m)
 {
-    if (n < max) {
-        int i = n;
-        while (i > 0 && v[i - 1] > x) { v[i] = v[i - 1]; i--; }
-        v[i] = x;
-    } else if (max > 0 && x < v[max - 1]) {
-        int i = max - 1;
-        while (i > 0 && v[i - 1] > x) { v[i] = v[i - 1]; i--; }
-        v[i] = x;
-    }
-    return n + 1;
+    return (2 * M_PI * m - ph) / len * f;
+}
+
+static double order_count(double f, double len, double ph, double kmax)
+{
+    if (!(f > 0) || !(kmax > 0))
+        return 0;
+    double m = floor((kmax * len / f + ph) / (2 * M_PI));
+    if (!(m >= 0))
+        return 0;
+    if (!(m < 0x1p52))           /* beyond exact integers: no rounding fix-up */
+        return m;
+    /* The closed form and the direct evaluation may round apart at the edge. */
+    while (m > 0 && resonance_at(f, len, ph, m) > kmax)
+        m--;
+    while (resonance_at(f, len, ph, m + 1) <= kmax)
+        m++;
+    return m;
 }
 
 int dt_resonance_k(const dt_cascade *c, int per, double phase, double kmax,
@@ -88,18 +101,23 @@ int dt_resonance_k(const dt_cascade *c, int per, double phase, double kmax,
     double len = per / c->solidity;
     double ph = fmod(phase, 2 * M_PI);
     if (ph < 0) ph += 2 * M_PI;
-    int n = 0;
-    for (int b = 0; b < 2; b++) {
-        if (!(f[b] > 0)) continue;
-        /* orders m <= -1 (or m = 0 when ph = 0 gives s = 0: no resonance) */
-        for (int m = -1;; m--) {
-            double s = (ph + 2 * M_PI * m) / len;   /* < 0 */
-            double k = -s * f[b];
-            if (k > kmax) break;
-            if (k > 0) n = insert_sorted(k_out, n, max, k);
-        }
+    double cnt[2];
+    for (int b = 0; b < 2; b++)
+        cnt[b] = order_count(f[b], len, ph, kmax);
+    double total = cnt[0] + cnt[1];
+    /* Merge the two increasing sequences: linear in the number written. */
+    double m[2] = { 1, 1 };
+    for (int i = 0; i < max && k_out; i++) {
+        double k[2];
+        for (int b = 0; b < 2; b++)
+            k[b] = m[b] <= cnt[b] ? resonance_at(f[b], len, ph, m[b]) : INFINITY;
+        if (k[0] == INFINITY && k[1] == INFINITY)
+            break;
+        int b = k[1] < k[0];
+        k_out[i] = k[b];
+        m[b]++;
     }
-    return n;
+    return total < INT_MAX ? (int)total : INT_MAX;
 }
 
 int dt_resonance_phase(const dt_cascade *c, int per, double k,
@@ -108,14 +126,20 @@ int dt_resonance_phase(const dt_cascade *c, int per, double k,
     double f[2];
     branch_factors(c, f);
     double len = per / c->solidity;
+    double got[2];
     int n = 0;
     for (int b = 0; b < 2; b++) {
         if (!(f[b] > 0)) continue;
         double s = -k / f[b];             /* the resonant wavenumber */
         double ph = fmod(s * len, 2 * M_PI);
         if (ph < 0) ph += 2 * M_PI;
-        n = insert_sorted(phase_out, n, max, ph);
+        got[n++] = ph;
     }
+    if (n == 2 && got[1] < got[0]) {
+        double t = got[0]; got[0] = got[1]; got[1] = t;
+    }
+    for (int i = 0; i < n && i < max && phase_out; i++)
+        phase_out[i] = got[i];
     return n;
 }
 

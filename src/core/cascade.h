@@ -48,7 +48,9 @@ void dt_cascade_derive(const dt_cascade *c, dt_cascade_derived *d);
  * has a double axial root — the cut-off condition
  *     (kM + M_t s)^2 = (1 - M_a^2) s^2,  s = (phase + 2 pi m) / (per S),
  * in increasing order, at most `max` of them, and returns how many there are
- * in (0, kmax] (which may exceed max). */
+ * in (0, kmax] (which may exceed max; INT_MAX when there are more).  The
+ * count is found in closed form and the list by merging the two branches'
+ * increasing sequences, so the cost is linear in min(count, max). */
 int dt_resonance_k(const dt_cascade *c, int per, double phase, double kmax,
                    double *k_out, int max);
 
