@@ -186,10 +186,11 @@ static int is_number(const char *word)
     return dt_parse_real(word, &x, err, sizeof err) == 0;
 }
 
-/* FROM TO STEP into a list of values (FROM, FROM + STEP, ... <= TO).
+/* FROM TO STEP into a list of values (FROM, FROM + STEP, ... <= TO), with
+ * lo_bound < FROM and TO <= hi_bound (INFINITY: none; hi_why says why).
  * Returns 0 with *out malloc'd (caller frees), or 1 after reporting. */
 static int range_args(struct dt_session *s, const char *cmd, char **argv, double lo_bound,
-                      double **out, int *n)
+                      double hi_bound, const char *hi_why, double **out, int *n)
 {
     double from, to, step;
     if (number_arg(s, cmd, "FROM", argv[0], &from) || number_arg(s, cmd, "TO", argv[1], &to) ||
@@ -198,10 +199,17 @@ static int range_args(struct dt_session *s, const char *cmd, char **argv, double
     if (!(from > lo_bound && to >= from && step > 0))
         return dt_error(s, "plot %s: FROM TO STEP = %g %g %g is out of range: they must satisfy "
                         "%g < FROM <= TO and STEP > 0", cmd, from, to, step, lo_bound);
+    if (!(to <= hi_bound))
+        return dt_error(s, "plot %s: TO = %g is out of range: TO must be <= %g (%s)", cmd, to,
+                        hi_bound, hi_why);
     double count = floor((to - from) / step * (1 + 1e-12)) + 1;
-    if (count > 2001)
-        return dt_error(s, "plot %s: FROM TO STEP = %g %g %g gives %.0f values; at most 2001 "
-                        "(use a larger STEP)", cmd, from, to, step, count);
+    if (count > 2001) {
+        if (count < 1e9)
+            return dt_error(s, "plot %s: FROM TO STEP = %g %g %g gives %.0f values; at most "
+                            "2001 (use a larger STEP)", cmd, from, to, step, count);
+        return dt_error(s, "plot %s: FROM TO STEP = %g %g %g gives about %.1e values; at most "
+                        "2001 (use a larger STEP)", cmd, from, to, step, count);
+    }
     *n = (int)count;
     *out = malloc(sizeof **out * (size_t)*n);
     if (!*out)
@@ -342,7 +350,9 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
         argc--;
     }
     if (argc == 3) {
-        if (range_args(s, "locus", argv, 0.0, &k, &nk))
+        if (range_args(s, "locus", argv, 0.0, DT_K_MAX,
+                       "the limit of k: beyond, the chordwise grid cannot resolve the pressure waves",
+                       &k, &nk))
             return 1;
     } else if (argc == 0) {
         /* krange in 20 steps: enough to follow each branch */
@@ -521,7 +531,7 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
     double *ratio = NULL;
     int n = 0, i = 0;
     if (argc >= 3 && is_number(argv[0])) {
-        if (range_args(s, "kf", argv, 0.0, &ratio, &n))
+        if (range_args(s, "kf", argv, 0.0, INFINITY, "", &ratio, &n))
             return 1;
         i = 3;
     }

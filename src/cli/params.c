@@ -241,6 +241,24 @@ static void get_zeta(const dt_param *prm, const dt_params *p, int which,
         snprintf(buf, len, "(zetah %.10g, zetaa %.10g)", b->zetah, b->zetaa);
 }
 
+/* mach: > 1 (the table's range) and not so close to 1 that the flow is
+ * transonic (DT_MACH_MIN, params.h). */
+static int set_mach(const dt_param *prm, dt_params *p, int which,
+                    char *const *values, char *err, size_t len)
+{
+    double x;
+    if (parse_value(prm, values[0], &x, err, len))
+        return 1;
+    if (in_bounds(prm, x) && x < DT_MACH_MIN) {
+        char shown[80];
+        snprintf(err, len, "mach = %s is too close to 1: mach must be >= %g (B = sqrt(M^2 - 1) "
+                 ">= 0.2; nearer 1 the flow is transonic, beyond linearized supersonic theory)",
+                 dt_printable(values[0], shown, sizeof shown), DT_MACH_MIN);
+        return 1;
+    }
+    return store_real(prm, p, which, x, values[0], err, len);
+}
+
 static int set_krange(const dt_param *prm, dt_params *p, int which,
                       char *const *values, char *err, size_t len)
 {
@@ -248,11 +266,12 @@ static int set_krange(const dt_param *prm, dt_params *p, int which,
     double lo, hi;
     if (parse_value(prm, values[0], &lo, err, len) || parse_value(prm, values[1], &hi, err, len))
         return 1;
-    if (!(lo > 0 && lo < hi)) {
-        char shown[2][80];
-        snprintf(err, len, "krange = %s %s is out of range: krange must be LO HI with 0 < LO < HI",
+    if (!(lo > 0 && lo < hi && hi <= DT_K_MAX)) {
+        char shown[2][80], range[200];
+        snprintf(err, len, "krange = %s %s is out of range: krange must be %s",
                  dt_printable(values[0], shown[0], sizeof shown[0]),
-                 dt_printable(values[1], shown[1], sizeof shown[1]));
+                 dt_printable(values[1], shown[1], sizeof shown[1]),
+                 dt_param_range(prm, range, sizeof range));
         return 1;
     }
     p->krange[0] = lo;
@@ -467,7 +486,8 @@ static void get_text(const dt_param *prm, const dt_params *p, int which,
 
 const dt_param dt_param_table[] = {
     { "mach", "", "relative inlet Mach number M", "> 1, with M cos(stagger) < 1",
-      1, DT_PARAM_LINKED | DT_LO_OPEN, REAL, GLOBAL(cascade.mach), 1, 0, NULL },
+      1, DT_PARAM_LINKED | DT_LO_OPEN, set_mach, dt_param_get_real, GLOBAL(cascade.mach),
+      1, 0, NULL },
     { "stagger", "deg", "stagger angle from axial", NULL,
       1, DT_PARAM_LINKED | DT_LO_OPEN | DT_HI_OPEN, REAL, GLOBAL(stagger_deg), 0, 90, NULL },
     { "solidity", "", "chord / spacing", NULL,
@@ -476,11 +496,12 @@ const dt_param dt_param_table[] = {
       "an integer in [2, 100000], even when detuning is not 0",
       1, DT_PARAM_LINKED, set_blades, get_blades, 0, 0, 0, NULL },
     { "detuning", "", "alternate-spacing level epsilon (10% = 0.1)",
-      "in [0, 1) (a fraction; 10% means 0.1)",
-      1, DT_PARAM_LINKED | DT_LO_CLOSED | DT_HI_OPEN, set_detuning, dt_param_get_real,
-      GLOBAL(cascade.detuning), 0, 1, NULL },
-    { "k", "", "reduced frequency omega C / U (full chord)", NULL,
-      1, DT_LO_OPEN, REAL, GLOBAL(k), 0, 0, NULL },
+      "in [0, 1), at most 0.9 so that a pair's gap (1 - eps) S stays resolvable (10% = 0.1)",
+      1, DT_PARAM_LINKED | DT_LO_CLOSED | DT_HI_CLOSED, set_detuning, dt_param_get_real,
+      GLOBAL(cascade.detuning), 0, DT_DETUNING_MAX, NULL },
+    { "k", "", "reduced frequency omega C / U (full chord)",
+      "> 0, at most 20 (beyond, the chordwise grid cannot resolve the pressure waves)",
+      1, DT_LO_OPEN | DT_HI_CLOSED, REAL, GLOBAL(k), 0, DT_K_MAX, NULL },
     { "ea", "chord", "elastic axis from the leading edge (a = 2 ea - 1)", NULL,
       1, DT_LO_CLOSED | DT_HI_CLOSED, REAL, GLOBAL(ea), 0, 1, NULL },
     { "xalpha", "semichords", "CG offset behind the elastic axis", NULL,
@@ -500,10 +521,11 @@ const dt_param dt_param_table[] = {
     { "wa", "", "torsion frequency of the odd set / the even set's", NULL,
       1, DT_LO_OPEN, REAL, GLOBAL(wa), 0, 0, NULL },
     { "krange", "", "reduced-frequency range of the flutter search: LO HI",
-      "LO HI with 0 < LO < HI",
+      "LO HI with 0 < LO < HI <= 20 (beyond 20 the chordwise grid cannot resolve the waves)",
       2, 0, set_krange, get_krange, 0, 0, 0, NULL },
-    { "resband", "", "half-width in k of a resonance band", NULL,
-      1, DT_LO_CLOSED, REAL, GLOBAL(resband), 0, 0, NULL },
+    { "resband", "", "half-width in k of a resonance band",
+      ">= 0, at most 1 (a band is the neighbourhood of one resonance)",
+      1, DT_LO_CLOSED | DT_HI_CLOSED, REAL, GLOBAL(resband), 0, DT_RESBAND_MAX, NULL },
     { "format", "", "how tables print: table (aligned) or csv", "table or csv",
       1, 0, set_format, get_format, 0, 0, 0, format_words },
     DT_PLOT_PARAMS   /* plot settings: terminal, size, output, title, xlabel, ylabel */

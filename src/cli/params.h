@@ -17,6 +17,26 @@
 
 enum { DT_FORMAT_TABLE = 0, DT_FORMAT_CSV = 1 };
 
+/* Limits that set refuses beyond, each for a stated reason (params.c, help
+ * parameters):
+ *   DT_MACH_MIN      M >= 1.02, B = sqrt(M^2 - 1) >= 0.2: nearer 1 the flow
+ *                    is transonic, outside the linearized supersonic theory,
+ *                    and the Mach waves lie too close to the blades to be
+ *                    resolved;
+ *   DT_DETUNING_MAX  eps <= 0.9: the narrow gap of a blade pair is (1 - eps) S
+ *                    and closes at eps = 1; below a tenth of the spacing the
+ *                    solver cannot resolve it;
+ *   DT_K_MAX         k <= 20 (k and krange): above, the chord holds more
+ *                    pressure waves than the chordwise grid resolves (the
+ *                    accuracy estimate passes 1e-3 near k = 20), far above
+ *                    the k of blade flutter;
+ *   DT_RESBAND_MAX   resband <= 1: a band is the neighbourhood of one
+ *                    resonance; a wider one covers the whole flutter range. */
+#define DT_MACH_MIN 1.02
+#define DT_DETUNING_MAX 0.9
+#define DT_K_MAX 20.0
+#define DT_RESBAND_MAX 1.0
+
 /* ---- plot settings: sizes ---- */
 /* Longest plot text (title, labels, output file name) in bytes — the plot
  * layer's own limit — and the room an exactly quoted value needs in the
