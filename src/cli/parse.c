@@ -2,6 +2,7 @@
 #include "cli/parse.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -90,9 +91,15 @@ int dt_parse_real(const char *word, double *out, char *err, size_t len)
         snprintf(err, len, "'%s' is not a finite number", dt_printable(word, shown, sizeof shown));
         return 1;
     }
+    if (errno == ERANGE && fabs(x) < 1.0) {
+        /* underflow: a denormal or zero, not the number typed */
+        snprintf(err, len, "'%s' is too small in magnitude for double precision (nonzero "
+                 "numbers must exceed %g)", dt_printable(word, shown, sizeof shown), DBL_MIN);
+        return 1;
+    }
     if (errno == ERANGE) {
-        snprintf(err, len, "'%s' is out of the range of double precision",
-                 dt_printable(word, shown, sizeof shown));
+        snprintf(err, len, "'%s' is too large for double precision (at most %g)",
+                 dt_printable(word, shown, sizeof shown), DBL_MAX);
         return 1;
     }
     *out = x;

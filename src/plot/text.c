@@ -10,6 +10,31 @@
  * paste out of a gnuplot command line. */
 #define DTP_TEXT_MAX 1024
 
+/* Length of the well-formed UTF-8 sequence at s (1 to 4 bytes), or 0 when
+ * it is not one: a stray continuation byte, a truncated sequence, an overlong
+ * encoding, a surrogate or a code point beyond U+10FFFF.  *cp gets the code
+ * point. */
+static size_t utf8_seq(const unsigned char *s, unsigned long *cp)
+{
+    unsigned char c = s[0];
+    size_t n;
+    unsigned long v, min;
+    if (c < 0x80) { *cp = c; return 1; }
+    else if (c >= 0xc2 && c <= 0xdf) { n = 2; v = c & 0x1f; min = 0x80; }
+    else if (c >= 0xe0 && c <= 0xef) { n = 3; v = c & 0x0f; min = 0x800; }
+    else if (c >= 0xf0 && c <= 0xf4) { n = 4; v = c & 0x07; min = 0x10000; }
+    else return 0;
+    for (size_t i = 1; i < n; i++) {
+        if ((s[i] & 0xc0) != 0x80)
+            return 0;
+        v = (v << 6) | (s[i] & 0x3f);
+    }
+    if (v < min || v > 0x10ffff || (v >= 0xd800 && v <= 0xdfff))
+        return 0;
+    *cp = v;
+    return n;
+}
+
 int dt_plot_check_text(const char *what, const char *text, char *err, size_t errlen)
 {
     if (!what)
@@ -34,6 +59,23 @@ int dt_plot_check_text(const char *what, const char *text, char *err, size_t err
                        what, kind, i + 1, c);
             return -1;
         }
+        unsigned long cp;
+        size_t len = utf8_seq((const unsigned char *)text + i, &cp);
+        if (len == 0) {
+            dtp_seterr(err, errlen,
+                       "%s is not valid UTF-8 (byte %zu, code 0x%02x); "
+                       "plot text must be a single line of printable characters",
+                       what, i + 1, c);
+            return -1;
+        }
+        if (cp >= 0x80 && cp <= 0x9f) {
+            dtp_seterr(err, errlen,
+                       "%s contains a control character (character %zu, U+%04lX); "
+                       "plot text must be a single line of printable characters",
+                       what, i + 1, cp);
+            return -1;
+        }
+        i += len - 1;
     }
     return 0;
 }
