@@ -9,7 +9,8 @@ TESTS = \
 	resonance.sh \
 	repl.sh \
 	man.sh \
-	examples.sh
+	examples.sh \
+	limits.sh
 
 check_PROGRAMS = \
 	test_commands
@@ -26,7 +27,8 @@ EXTRA_DIST = \
 	resonance.sh \
 	repl.sh \
 	man.sh \
-	examples.sh
+	examples.sh \
+	limits.sh
 
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
