@@ -19,6 +19,7 @@
 
 #include "cli/commands.h"
 #include "cli/parse.h"
+#include "cli/run.h"
 #include "cli/session.h"
 #include "cli/solver.h"
 #include "cli/table.h"
@@ -586,6 +587,8 @@ static int split_csv(char *line, char **field, int max)
     return n;
 }
 
+enum { REF_ROWS_MAX = 10000 };
+
 /* Read every entry of the file.  Returns 0 with *rows (caller frees) and *n,
  * or 1 after reporting what is wrong and where. */
 static int read_reference(struct dt_session *s, const char *path, ref_row **rows, int *n)
@@ -595,17 +598,22 @@ static int read_reference(struct dt_session *s, const char *path, ref_row **rows
     FILE *f = fopen(path, "r");
     if (!f)
         return dt_error(s, "compare: cannot open '%s': %s", path, strerror(errno));
-    char *line = NULL;
-    size_t size = 0;
-    ssize_t got;
+    /* A bounded read (as load's): a line never grows past DT_LINE_MAX bytes,
+     * whatever the file is (/dev/zero has no newline); the true length is
+     * known, so a NUL byte in a binary file is seen as the control byte it is. */
+    char *line = malloc(DT_LINE_MAX + 1);
+    if (!line) {
+        fclose(f);
+        return dt_error(s, "out of memory");
+    }
+    size_t len;
+    int got;
     long lineno = 0;
     int header = 0, cap = 0, rc = 0;
-    /* getline, not fgets: it gives the true length, so a NUL byte in a binary
-     * file is seen as the control byte it is. */
-    while ((got = getline(&line, &size, f)) >= 0) {
+    while ((got = dt_read_line(f, line, DT_LINE_MAX, &len)) != 0) {
         lineno++;
-        size_t len = (size_t)got;
-        if (len && line[len - 1] == '\n') line[--len] = '\0';
+        if (got < 0)                 /* too long: judge the part that was read */
+            line[len = DT_LINE_MAX] = '\0';
         if (len && line[len - 1] == '\r') line[--len] = '\0';   /* CRLF files are fine */
         size_t bad = 0;
         while (bad < len && ((unsigned char)line[bad] >= 0x20 || line[bad] == '\t') &&
@@ -616,7 +624,7 @@ static int read_reference(struct dt_session *s, const char *path, ref_row **rows
                           lineno, (unsigned char)line[bad]);
             break;
         }
-        if (len >= DT_LINE_MAX) {
+        if (got < 0 || len >= DT_LINE_MAX) {
             rc = dt_error(s, "compare: %s:%ld: line longer than %d bytes", path, lineno,
                           DT_LINE_MAX - 1);
             break;
@@ -662,6 +670,11 @@ static int read_reference(struct dt_session *s, const char *path, ref_row **rows
             break;
         }
         snprintf(r.mode, sizeof r.mode, "%s", field[4]);
+        if (*n == REF_ROWS_MAX) {
+            rc = dt_error(s, "compare: %s:%ld: more than %d entries (each is a flutter "
+                          "search)", path, lineno, REF_ROWS_MAX);
+            break;
+        }
         if (*n == cap) {
             cap = cap ? 2 * cap : 64;
             ref_row *g = realloc(*rows, sizeof *g * (size_t)cap);

@@ -35,15 +35,12 @@ int dt_run_line(struct dt_session *s, char *line, size_t n)
     return 0;
 }
 
-/* Read one line without its newline into buf (DT_LINE_MAX + 1 bytes).
- * Returns 1 with *n bytes (NULs included), 0 at the end of the input,
- * -1 when the line is too long (*n = DT_LINE_MAX + 1). */
-static int read_line(FILE *f, char *buf, size_t *n)
+int dt_read_line(FILE *f, char *buf, size_t max, size_t *n)
 {
     size_t i = 0;
     int c;
     while ((c = getc(f)) != EOF && c != '\n') {
-        if (i == DT_LINE_MAX) {
+        if (i == max) {
             *n = i + 1;
             return -1;
         }
@@ -70,7 +67,7 @@ int dt_run_stream(struct dt_session *s, FILE *f, const char *name)
     for (;;) {
         size_t n;
         s->line++;
-        int got = read_line(f, buf, &n);
+        int got = dt_read_line(f, buf, DT_LINE_MAX, &n);
         if (got == 0) {
             if (ferror(f))
                 rc = dt_error(s, "read error: %s", strerror(errno));

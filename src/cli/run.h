@@ -25,4 +25,10 @@ int dt_run_file(struct dt_session *s, const char *path);
  * source `name` (used for -e). */
 int dt_run_text(struct dt_session *s, const char *text, const char *name, long *line);
 
+/* Read one line of f without its newline into buf (max + 1 bytes), never
+ * more: returns 1 with *n bytes (NULs included), 0 at the end of the input,
+ * -1 when the line is longer than max bytes (*n = max + 1; the rest of the
+ * line is left unread). */
+int dt_read_line(FILE *f, char *buf, size_t max, size_t *n);
+
 #endif
