@@ -10,7 +10,8 @@ TESTS = \
 	repl.sh \
 	man.sh \
 	examples.sh \
-	limits.sh
+	limits.sh \
+	save.sh
 
 check_PROGRAMS = \
 	test_commands
@@ -28,7 +29,8 @@ EXTRA_DIST = \
 	repl.sh \
 	man.sh \
 	examples.sh \
-	limits.sh
+	limits.sh \
+	save.sh
 
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

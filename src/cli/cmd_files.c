@@ -1,14 +1,19 @@
 /* cmd_files.c — load (run a command file) and save (write the parameters as
  * a command file that restores them exactly). */
+#include <ctype.h>
+#include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli/commands.h"
 #include "cli/params.h"
+#include "cli/parse.h"
 #include "cli/run.h"
 #include "cli/session.h"
 
@@ -73,53 +78,273 @@ static mode_t new_file_mode(void)
     return 0666 & ~mask;
 }
 
+/* ---- save, as careful editors write a file ----
+ * The file written is the target of FILE: a symbolic link is followed (the
+ * link stays a link), and what is there must be a regular file — a FIFO, a
+ * device or a folder is refused.  The text goes to a temporary file beside
+ * the target (TARGET.tmpXXXXXX, locked with flock while it is written),
+ * which is fsynced, given the old file's mode (and owner, when we may), and
+ * renamed over the target; then the folder is fsynced, so the new name
+ * survives a crash.  A target with other hard links is rewritten in place
+ * instead, so that every name keeps seeing the same file.  A temporary file
+ * of this pattern whose writer has died (its lock is free) is removed. */
+
+enum { LINK_HOPS_MAX = 40 };
+
+/* The folder part of path ("." when there is none), malloc'd. */
+static char *dir_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        return strdup(".");
+    if (slash == path)
+        return strdup("/");
+    return strndup(path, (size_t)(slash - path));
+}
+
+/* Follow symbolic links from path to the file they name (which need not
+ * exist).  Returns the malloc'd target, or NULL with errno set. */
+static char *resolve_target(const char *path)
+{
+    char *cur = strdup(path);
+    for (int hop = 0; cur; hop++) {
+        struct stat st;
+        if (lstat(cur, &st) != 0)
+            return errno == ENOENT ? cur : (free(cur), NULL);
+        if (!S_ISLNK(st.st_mode))
+            return cur;
+        if (hop == LINK_HOPS_MAX) {
+            free(cur);
+            errno = ELOOP;
+            return NULL;
+        }
+        char link[DT_PATH_MAX];
+        ssize_t n = readlink(cur, link, sizeof link - 1);
+        if (n < 0 || (size_t)n >= sizeof link - 1) {
+            if (n >= 0)
+                errno = ENAMETOOLONG;
+            free(cur);
+            return NULL;
+        }
+        link[n] = '\0';
+        char *next;
+        if (link[0] == '/') {
+            next = strdup(link);
+        } else {
+            char *dir = dir_of(cur);
+            size_t len = dir ? strlen(dir) + strlen(link) + 2 : 0;
+            next = dir ? malloc(len) : NULL;
+            if (next)
+                snprintf(next, len, "%s/%s", dir, link);
+            free(dir);
+        }
+        free(cur);
+        cur = next;
+    }
+    errno = ENOMEM;
+    return NULL;
+}
+
+static const char *file_kind(mode_t m)
+{
+    return S_ISDIR(m) ? "a folder" : S_ISFIFO(m) ? "a FIFO" : S_ISCHR(m) ? "a character device"
+         : S_ISBLK(m) ? "a block device" : S_ISSOCK(m) ? "a socket" : "not a regular file";
+}
+
+/* 1 when name is base.tmp followed by the six characters mkstemp puts there. */
+static int is_temp_of(const char *name, const char *base)
+{
+    size_t n = strlen(base);
+    if (strncmp(name, base, n) != 0 || strncmp(name + n, ".tmp", 4) != 0)
+        return 0;
+    const char *x = name + n + 4;
+    if (strlen(x) != 6)
+        return 0;
+    for (int i = 0; i < 6; i++)
+        if (!isalnum((unsigned char)x[i]))
+            return 0;
+    return 1;
+}
+
+/* Remove the temporary files of target's pattern left by a save that died:
+ * regular files of ours whose flock is free (a live save holds its own). */
+static void remove_stale_temps(const char *dir, const char *base)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return;
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        if (!is_temp_of(e->d_name, base))
+            continue;
+        int fd = openat(dirfd(d), e->d_name, O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+        if (fd < 0)
+            continue;
+        struct stat st;
+        if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_uid == geteuid() &&
+            flock(fd, LOCK_EX | LOCK_NB) == 0)
+            unlinkat(dirfd(d), e->d_name, 0);
+        close(fd);
+    }
+    closedir(d);
+}
+
+static int write_all(int fd, const char *p, size_t n)
+{
+    while (n > 0) {
+        ssize_t w = write(fd, p, n);
+        if (w < 0) {
+            if (errno == EINTR)
+                continue;
+            return -1;
+        }
+        p += w;
+        n -= (size_t)w;
+    }
+    return 0;
+}
+
+static int fsync_dir(const char *dir)
+{
+    int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0)
+        return -1;
+    int rc = fsync(fd);
+    int e = errno;
+    close(fd);
+    errno = e;
+    /* Some file systems cannot fsync a folder; that is no failure to write. */
+    return rc != 0 && (errno == EINVAL || errno == ENOTSUP) ? 0 : rc;
+}
+
+/* Rewrite the file open at fd with text: for a target with other hard links. */
+static int rewrite_in_place(int fd, const char *text, size_t n)
+{
+    if (lseek(fd, 0, SEEK_SET) < 0 || write_all(fd, text, n) != 0 ||
+        ftruncate(fd, (off_t)n) != 0 || fsync(fd) != 0)
+        return -1;
+    return 0;
+}
+
 int cmd_save(struct dt_session *s, int argc, char **argv)
 {
     if (argc != 2)
         return dt_error(s, "usage: save FILE");
     const char *path = argv[1];
-    /* Write a temporary file beside the target, then rename it over the
-     * target: a reader never sees half a file, and a failed save leaves the
-     * old one intact. */
-    size_t n = strlen(path);
-    char *tmp = malloc(n + 16);
-    if (!tmp)
+    char shown[200];
+    dt_printable(path, shown, sizeof shown);
+
+    /* The whole text first: nothing is touched if it cannot be made. */
+    char *text = NULL;
+    size_t n = 0;
+    FILE *mem = open_memstream(&text, &n);
+    if (!mem)
         return dt_error(s, "out of memory");
-    snprintf(tmp, n + 16, "%s.tmpXXXXXX", path);
-    int fd = mkstemp(tmp);
-    if (fd < 0) {
-        int e = errno;
-        free(tmp);
-        return dt_error(s, "cannot write '%s': %s", path, strerror(e));
+    write_params(mem, &s->p);
+    if (fclose(mem) != 0 || !text) {
+        free(text);
+        return dt_error(s, "out of memory");
     }
-    FILE *f = fdopen(fd, "w");
-    if (!f) {
-        int e = errno;
-        close(fd);
-        unlink(tmp);
-        free(tmp);
-        return dt_error(s, "cannot write '%s': %s", path, strerror(e));
-    }
-    write_params(f, &s->p);
-    int bad = ferror(f);
-    int e = errno;
-    if (fchmod(fileno(f), new_file_mode()) != 0 && !bad) {
-        bad = 1;
+
+    int rc = 0, e = 0;
+    char *target = resolve_target(path), *dir = NULL, *tmp = NULL;
+    const char *what = "cannot write";
+    int fd = -1, tfd = -1;
+    if (!target) {
         e = errno;
+        goto fail;
     }
-    if (fclose(f) != 0 && !bad) {
-        bad = 1;
+    struct stat st;
+    int exists = stat(target, &st) == 0;
+    if (!exists && errno != ENOENT) {
         e = errno;
+        goto fail;
     }
-    if (!bad && rename(tmp, path) != 0) {
-        bad = 1;
+    if (exists && !S_ISREG(st.st_mode)) {
+        char t[200];
+        rc = dt_error(s, "cannot save to '%s': %s%s%s is %s; save writes only regular files",
+                      shown, strcmp(target, path) ? "its target '" : "it",
+                      strcmp(target, path) ? dt_printable(target, t, sizeof t) : "",
+                      strcmp(target, path) ? "'" : "", file_kind(st.st_mode));
+        goto out;
+    }
+    if (exists && st.st_nlink > 1) {
+        fd = open(target, O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
+        if (fd < 0 || rewrite_in_place(fd, text, n) != 0) {
+            e = errno;
+            goto fail;
+        }
+        if (close(fd) != 0) {
+            fd = -1;
+            e = errno;
+            goto fail;
+        }
+        fd = -1;
+        goto out;
+    }
+
+    dir = dir_of(target);
+    const char *slash = strrchr(target, '/');
+    const char *base = slash ? slash + 1 : target;
+    size_t tlen = strlen(target) + 16;
+    tmp = malloc(tlen);
+    if (!dir || !tmp) {
+        e = ENOMEM;
+        goto fail;
+    }
+    remove_stale_temps(dir, base);
+    snprintf(tmp, tlen, "%s.tmpXXXXXX", target);
+    tfd = mkstemp(tmp);
+    if (tfd < 0) {
         e = errno;
-    }
-    if (bad) {
-        unlink(tmp);
         free(tmp);
-        return dt_error(s, "cannot write '%s': %s", path, strerror(e));
+        tmp = NULL;
+        goto fail;
+    }
+    flock(tfd, LOCK_EX);   /* ours while we write: not stale to another save */
+    mode_t mode = exists ? (st.st_mode & 07777) : new_file_mode();
+    if (write_all(tfd, text, n) != 0 || fchmod(tfd, mode) != 0 || fsync(tfd) != 0) {
+        e = errno;
+        goto fail;
+    }
+    if (exists && (st.st_uid != geteuid() || st.st_gid != getegid())) {
+        /* Keep the owner when we may (root, or a group of ours); the mode
+         * again, as chown may clear set-id bits. */
+        if (fchown(tfd, st.st_uid, st.st_gid) == 0)
+            fchmod(tfd, mode);
+    }
+    if (close(tfd) != 0) {
+        tfd = -1;
+        e = errno;
+        goto fail;
+    }
+    tfd = -1;
+    if (rename(tmp, target) != 0) {
+        e = errno;
+        goto fail;
     }
     free(tmp);
-    return 0;
+    tmp = NULL;
+    if (fsync_dir(dir) != 0) {
+        e = errno;
+        what = "saved, but cannot sync the folder of";
+        goto fail;
+    }
+    goto out;
+
+fail:
+    rc = dt_error(s, "%s '%s': %s", what, shown, strerror(e));
+out:
+    if (fd >= 0)
+        close(fd);
+    if (tfd >= 0)
+        close(tfd);
+    if (tmp) {
+        unlink(tmp);
+        free(tmp);
+    }
+    free(dir);
+    free(target);
+    free(text);
+    return rc;
 }
