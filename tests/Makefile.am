@@ -11,7 +11,8 @@ TESTS = \
 	man.sh \
 	examples.sh \
 	limits.sh \
-	save.sh
+	save.sh \
+	plotfile.sh
 
 check_PROGRAMS = \
 	test_commands
@@ -30,7 +31,8 @@ EXTRA_DIST = \
 	man.sh \
 	examples.sh \
 	limits.sh \
-	save.sh
+	save.sh \
+	plotfile.sh
 
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

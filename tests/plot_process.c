@@ -214,23 +214,49 @@ int main(void)
     tap_ok(st == DT_PLOT_OK && pid3 > 0 && pid3 != pid2 && c.outputs == 1 &&
            strstr(c.messages, "restarting"), "killed right before a figure: restarted, drawn");
 
-    /* 6. gnuplot's own error: an output file it cannot open */
+    /* 6. gnuplot's own error: an output file it cannot open.  A figure file
+     * is written under a temporary name beside it (issue 12), which the
+     * plot layer makes itself, so a folder that does not exist is its
+     * error, before gnuplot sees anything ... */
     dt_plot_settings_init(&s);
     s.terminal = DT_TERM_PNG;
     s.output = "/nonexistent-dir/fig.png";
     capture_reset(&c);
     st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
+    tap_ok(st == DT_PLOT_EIO && strstr(err, "cannot write '/nonexistent-dir/fig.png'") &&
+           strstr(err, "No such file or directory") && dt_plotter_gnuplot_pid(p) == pid3,
+           "an output in a folder that does not exist is refused: %s", err);
+    /* ... and gnuplot's own failure to open its output is had from a gnuplot
+     * that is told a folder that does not exist in place of the temporary
+     * name it was given. */
+    char wrapper[1400];
+    snprintf(wrapper, sizeof wrapper,
+             "sed -u \"s|^set output '.*'|set output '/nonexistent-dir/fig.png'|\" | exec %s",
+             real_gnuplot());
+    dt_plotter *pw = capture_plotter(&c, write_script("misdirected", wrapper), 0);
+    dt_plot_settings_init(&s);
+    s.terminal = DT_TERM_DUMB;
+    st = dt_plot_kf(pw, &s, d.kf, 3, NULL, err, sizeof err);
+    long pidw = dt_plotter_gnuplot_pid(pw);
+    s.terminal = DT_TERM_PNG;
+    s.output = scratch("misdirected.png");
+    capture_reset(&c);
+    st = dt_plot_kf(pw, &s, d.kf, 3, NULL, err, sizeof err);
     tap_ok(st == DT_PLOT_EGNUPLOT && strstr(err, "cannot open file"),
            "gnuplot's error is returned: %s", err);
     tap_ok(c.errors > 0 && strstr(c.messages, "ERROR gnuplot: "),
            "and its error lines reach the message callback");
     tap_ok(c.outputs == 0, "the PNG it then drew to stdout is not passed on as text");
+    tap_ok(!file_exists(scratch("misdirected.png")), "and no figure file is left");
     dt_plot_settings_init(&s);
     s.terminal = DT_TERM_DUMB;
     capture_reset(&c);
-    st = dt_plot_kf(p, &s, d.kf, 3, NULL, err, sizeof err);
-    tap_ok(st == DT_PLOT_OK && dt_plotter_gnuplot_pid(p) == pid3 && c.outputs == 1 &&
-           c.errors == 0, "the same gnuplot goes on with the next figure, no stale errors");
+    st = dt_plot_kf(pw, &s, d.kf, 3, NULL, err, sizeof err);
+    tap_ok(st == DT_PLOT_OK && pidw > 0 && dt_plotter_gnuplot_pid(pw) == pidw &&
+           c.outputs == 1 && c.errors == 0,
+           "the same gnuplot goes on with the next figure, no stale errors");
+    dt_plotter_free(pw);
+    tap_ok(dt_plotter_gnuplot_pid(p) == pid3, "the first plotter's gnuplot still runs");
 
     /* 7. freeing the plotter ends gnuplot */
     dt_plotter_free(p);

@@ -27,6 +27,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -558,9 +560,186 @@ static int report_lines(gp_driver *gp, char *err, size_t errlen)
     return nerr;
 }
 
+/* ---- a figure file: written under a temporary name, checked, renamed ----
+ * gnuplot writes a file it cannot finish (a full disk) without a word and
+ * truncates the old figure first.  So it writes to NAME's folder under
+ * .NAME.XXXXXX; once it has closed the file, the file must be complete (a
+ * PNG ends with its IEND chunk, an SVG with </svg>, a PDF with %%EOF), and
+ * only then is it renamed over NAME (keeping an old figure's mode). */
+
+typedef struct {
+    char *target;        /* the file the figure goes to (symlinks followed) */
+    char *tmp;           /* the temporary name, NULL when none was made */
+    mode_t mode;         /* for the new file */
+} fig_file;
+
+static void fig_file_free(fig_file *ff)
+{
+    if (ff->tmp) {
+        unlink(ff->tmp);
+        free(ff->tmp);
+    }
+    free(ff->target);
+    ff->tmp = ff->target = NULL;
+}
+
+static char *folder_of(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash)
+        return strdup(".");
+    return slash == path ? strdup("/") : strndup(path, (size_t)(slash - path));
+}
+
+/* Make the temporary file for output.  Returns 0, or -1 with err. */
+static int fig_file_open(fig_file *ff, const char *output, char *err, size_t errlen)
+{
+    memset(ff, 0, sizeof *ff);
+    struct stat st;
+    mode_t mask = umask(0);
+    umask(mask);
+    ff->mode = 0666 & ~mask;
+    if (stat(output, &st) == 0) {
+        if (!S_ISREG(st.st_mode)) {
+            dtp_seterr(err, errlen, "cannot write '%s': it is not a regular file (a figure "
+                       "is written only to a regular file)", output);
+            return -1;
+        }
+        ff->mode = st.st_mode & 0777;
+        ff->target = realpath(output, NULL);     /* through symlinks */
+    } else if (errno == ENOENT) {
+        struct stat lst;
+        if (lstat(output, &lst) == 0) {
+            dtp_seterr(err, errlen, "cannot write '%s': it is a symbolic link to a missing "
+                       "file", output);
+            return -1;
+        }
+        ff->target = strdup(output);
+    } else {
+        dtp_seterr(err, errlen, "cannot write '%s': %s", output, strerror(errno));
+        return -1;
+    }
+    if (!ff->target) {
+        dtp_seterr(err, errlen, "cannot write '%s': %s", output, strerror(errno));
+        return -1;
+    }
+    const char *slash = strrchr(ff->target, '/');
+    size_t dirlen = slash ? (size_t)(slash - ff->target) + 1 : 0;
+    size_t n = strlen(ff->target) + 16;
+    if (!(ff->tmp = malloc(n))) {
+        dtp_seterr(err, errlen, "out of memory");
+        fig_file_free(ff);
+        return -1;
+    }
+    snprintf(ff->tmp, n, "%.*s.%s.XXXXXX", (int)dirlen, ff->target, ff->target + dirlen);
+    int fd = mkstemp(ff->tmp);
+    if (fd < 0) {
+        dtp_seterr(err, errlen, "cannot write '%s': %s", output, strerror(errno));
+        free(ff->tmp);
+        ff->tmp = NULL;
+        fig_file_free(ff);
+        return -1;
+    }
+    close(fd);
+    return 0;
+}
+
+/* The last n bytes of the file at fd (fewer when it is shorter). */
+static size_t read_tail(int fd, off_t size, char *buf, size_t n)
+{
+    off_t from = size > (off_t)n ? size - (off_t)n : 0;
+    ssize_t got = pread(fd, buf, (size_t)(size - from), from);
+    return got > 0 ? (size_t)got : 0;
+}
+
+static int has_text(const char *buf, size_t n, const char *what)
+{
+    size_t w = strlen(what);
+    for (size_t i = 0; i + w <= n; i++)
+        if (memcmp(buf + i, what, w) == 0)
+            return 1;
+    return 0;
+}
+
+/* Check the finished temporary file and rename it over the target.
+ * Returns DT_PLOT_OK, or DT_PLOT_EIO with err (ENOSPC said as such). */
+static dt_plot_status fig_file_commit(fig_file *ff, const char *output, dt_plot_terminal t,
+                                      char *err, size_t errlen)
+{
+    int fd = open(ff->tmp, O_RDONLY | O_CLOEXEC);
+    struct stat st;
+    if (fd < 0 || fstat(fd, &st) != 0) {
+        dtp_seterr(err, errlen, "cannot write '%s': %s", output, strerror(errno));
+        if (fd >= 0)
+            close(fd);
+        return DT_PLOT_EIO;
+    }
+    char tail[1024];
+    size_t n = read_tail(fd, st.st_size, tail, sizeof tail);
+    static const char png_end[] = "IEND\xae\x42\x60\x82";
+    int complete = st.st_size > 0 &&
+        (t == DT_TERM_PNG ? n >= 8 && memcmp(tail + n - 8, png_end, 8) == 0
+         : t == DT_TERM_SVG ? has_text(tail, n, "</svg>")
+         : t == DT_TERM_PDF ? has_text(tail, n, "%%EOF") : 1);
+    int synced = fsync(fd) == 0;
+    int sync_errno = errno;
+    close(fd);
+    if (!complete || !synced) {
+        char *dir = folder_of(ff->target);
+        struct statvfs vfs;
+        int full = !synced ? sync_errno == ENOSPC
+                 : dir && statvfs(dir, &vfs) == 0 && vfs.f_bavail == 0;
+        free(dir);
+        if (full || !synced)
+            dtp_seterr(err, errlen, "cannot write '%s': %s (gnuplot wrote %lld bytes; any old "
+                       "file of that name is left as it was)", output,
+                       strerror(full ? ENOSPC : sync_errno), (long long)st.st_size);
+        else
+            dtp_seterr(err, errlen, "cannot write '%s': gnuplot wrote an incomplete file "
+                       "(%lld bytes); any old file of that name is left as it was", output,
+                       (long long)st.st_size);
+        return DT_PLOT_EIO;
+    }
+    if (chmod(ff->tmp, ff->mode) != 0 || rename(ff->tmp, ff->target) != 0) {
+        dtp_seterr(err, errlen, "cannot write '%s': %s", output, strerror(errno));
+        return DT_PLOT_EIO;
+    }
+    free(ff->tmp);
+    ff->tmp = NULL;
+    char *dir = folder_of(ff->target);
+    int dfd = dir ? open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC) : -1;
+    if (dfd >= 0) {
+        fsync(dfd);
+        close(dfd);
+    }
+    free(dir);
+    return DT_PLOT_OK;
+}
+
+static dt_plot_status gp_render_text(gp_driver *gp, const dtp_job *job, char *err,
+                                     size_t errlen);
+
 static dt_plot_status gp_render(dtp_driver *d, const dtp_job *job, char *err, size_t errlen)
 {
     gp_driver *gp = (gp_driver *)d;
+    if (!job->is_file)
+        return gp_render_text(gp, job, err, errlen);
+    const char *output = dtp_buf_str(&job->output);
+    fig_file ff;
+    if (fig_file_open(&ff, output, err, errlen))
+        return DT_PLOT_EIO;
+    dtp_job tmpjob = *job;
+    tmpjob.write_to = ff.tmp;
+    dt_plot_status st = gp_render_text(gp, &tmpjob, err, errlen);
+    if (st == DT_PLOT_OK)
+        st = fig_file_commit(&ff, output, job->terminal, err, errlen);
+    fig_file_free(&ff);
+    return st;
+}
+
+static dt_plot_status gp_render_text(gp_driver *gp, const dtp_job *job, char *err,
+                                     size_t errlen)
+{
     dtp_buf text;
     dtp_buf_init(&text);
     /* A figure that failed half-way may have left gnuplot in multiplot mode,

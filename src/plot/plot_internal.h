@@ -125,6 +125,8 @@ typedef struct {
     int is_file;                /* png, svg, pdf */
     int width, height;
     dtp_buf output;             /* the file, when is_file */
+    const char *write_to;       /* NULL, or the temporary name gnuplot writes
+                                   the file to (renamed to output after) */
     dtp_buf base;               /* FILE of FILE.dat / FILE.gp */
     dtp_script script;
     dt_plot_status fallback;    /* DT_PLOT_ENOGNUPLOT: gnuplot could not run, */

@@ -237,7 +237,7 @@ void dtp_job_preamble(const dtp_job *job, dtp_buf *out)
     dtp_buf_add(out, "\n");
     if (job->is_file) {
         dtp_buf_add(out, "set output ");
-        dtp_buf_quoted(out, dtp_buf_str(&job->output));
+        dtp_buf_quoted(out, job->write_to ? job->write_to : dtp_buf_str(&job->output));
         dtp_buf_add(out, "\n");
     } else if (job->terminal == DT_TERM_DUMB) {
         dtp_buf_add(out, "set output\n");   /* to stdout */
