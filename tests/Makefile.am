@@ -12,7 +12,8 @@ TESTS = \
 	examples.sh \
 	limits.sh \
 	save.sh \
-	plotfile.sh
+	plotfile.sh \
+	replsig.sh
 
 check_PROGRAMS = \
 	test_commands
@@ -32,7 +33,8 @@ EXTRA_DIST = \
 	examples.sh \
 	limits.sh \
 	save.sh \
-	plotfile.sh
+	plotfile.sh \
+	replsig.sh
 
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh

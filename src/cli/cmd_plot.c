@@ -46,6 +46,13 @@ static void on_output(void *ctx, const char *text, size_t len)
     fflush(s->out);
 }
 
+/* Ctrl-C at the prompt (s->interrupt) also stops a wait on gnuplot. */
+static int plot_interrupted(void *ctx)
+{
+    const struct dt_session *s = ctx;
+    return s->interrupt && *s->interrupt;
+}
+
 /* The session's plotter, made on first use; NULL after reporting. */
 static dt_plotter *session_plotter(struct dt_session *s)
 {
@@ -62,6 +69,8 @@ static dt_plotter *session_plotter(struct dt_session *s)
     o.message_ctx = s;
     o.output = on_output;
     o.output_ctx = s;
+    o.interrupted = plot_interrupted;
+    o.interrupt_ctx = s;
     s->plotter = dt_plotter_new(&o);
     if (!s->plotter)
         dt_error(s, "out of memory");

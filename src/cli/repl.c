@@ -10,6 +10,7 @@
 #include <string.h>
 #include <sys/select.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <readline/history.h>
@@ -18,6 +19,7 @@
 #include "cli/complete.h"
 #include "cli/run.h"
 #include "cli/session.h"
+#include "plot/plot.h"
 
 #include "config.h"
 
@@ -43,6 +45,30 @@ static void on_sigint(int sig)
 {
     (void)sig;
     got_sigint = 1;
+}
+
+/* SIGTERM, SIGHUP and SIGQUIT at the prompt, where readline holds the
+ * terminal in its own mode: the handler notes the signal, the loop restores
+ * the terminal and dies of it (while a command runs they act at once: the
+ * terminal is then in its normal mode). */
+static const int fatal_signals[] = { SIGTERM, SIGHUP, SIGQUIT };
+enum { NFATAL = sizeof fatal_signals / sizeof fatal_signals[0] };
+static volatile sig_atomic_t got_fatal;
+
+static void on_fatal(int sig)
+{
+    got_fatal = sig;
+}
+
+/* The dispositions of the fatal signals: ours at the prompt, the default
+ * while a command runs. */
+static void fatal_handlers(int ours, struct sigaction old[NFATAL])
+{
+    struct sigaction sa = { 0 };
+    sa.sa_handler = ours ? on_fatal : SIG_DFL;
+    sigemptyset(&sa.sa_mask);
+    for (int i = 0; i < NFATAL; i++)
+        sigaction(fatal_signals[i], &sa, old ? &old[i] : NULL);
 }
 
 static void on_line(char *line)
@@ -104,13 +130,14 @@ int dt_history_path(char *buf, unsigned long len)
 {
     const char *state = getenv("XDG_STATE_HOME");
     const char *home = getenv("HOME");
+    int n;
     if (state && *state)
-        snprintf(buf, len, "%s/detune/history", state);
+        n = snprintf(buf, len, "%s/detune/history", state);
     else if (home && *home)
-        snprintf(buf, len, "%s/.local/state/detune/history", home);
+        n = snprintf(buf, len, "%s/.local/state/detune/history", home);
     else
         return 1;
-    return 0;
+    return n < 0 || (unsigned long)n >= len ? 2 : 0;
 }
 
 /* mkdir -p for the folders above path (the history file). */
@@ -130,7 +157,13 @@ static int make_parents(char *path)
 /* Open the history file, creating it and its folders; returns 0 or 1. */
 static int history_open(struct dt_session *s, char *path, size_t len)
 {
-    if (dt_history_path(path, len))
+    int bad = dt_history_path(path, len);
+    if (bad == 2) {
+        dt_warn(s, "history not kept: the history file's path is longer than %zu bytes",
+                len - 1);
+        return 1;
+    }
+    if (bad)
         return 1;
     if (make_parents(path)) {
         dt_warn(s, "history not kept: cannot create the folder of %s: %s", path, strerror(errno));
@@ -178,8 +211,14 @@ int dt_repl(struct dt_session *s, int banner)
     sigset_t block, waiting;
     sigemptyset(&block);
     sigaddset(&block, SIGINT);
+    for (int i = 0; i < NFATAL; i++)
+        sigaddset(&block, fatal_signals[i]);
     sigprocmask(SIG_BLOCK, &block, &waiting);
     sigdelset(&waiting, SIGINT);
+    for (int i = 0; i < NFATAL; i++)
+        sigdelset(&waiting, fatal_signals[i]);
+    struct sigaction old_fatal[NFATAL];
+    fatal_handlers(1, old_fatal);
     s->interrupt = &got_sigint;
 
     if (banner)
@@ -192,7 +231,33 @@ int dt_repl(struct dt_session *s, int banner)
         fd_set in;
         FD_ZERO(&in);
         FD_SET(fd, &in);
-        int ready = pselect(fd + 1, &in, NULL, NULL, NULL, &waiting);
+        /* While a gnuplot runs, wake once a second to reap it should it
+         * die meanwhile (no zombie; the next plot says so and starts one). */
+        struct timespec tick = { 1, 0 };
+        int ready = pselect(fd + 1, &in, NULL, NULL,
+                            s->plotter && dt_plotter_gnuplot_pid(s->plotter) > 0 ? &tick : NULL, &waiting);
+        if (got_fatal) {
+            /* Give the terminal back as it was, then die of the signal. */
+            int sig = got_fatal;
+            rl_callback_handler_remove();
+            fflush(stdout);
+            if (have_history)
+                history_truncate_file(path, HISTORY_MAX);
+            struct sigaction dfl = { 0 };
+            dfl.sa_handler = SIG_DFL;
+            sigemptyset(&dfl.sa_mask);
+            sigaction(sig, &dfl, NULL);
+            sigset_t only;
+            sigemptyset(&only);
+            sigaddset(&only, sig);
+            raise(sig);
+            sigprocmask(SIG_UNBLOCK, &only, NULL);
+            _exit(128 + sig);          /* not reached */
+        }
+        if (ready == 0) {
+            dt_plotter_reap(s->plotter);
+            continue;
+        }
         if (got_sigint) {
             /* Ctrl-C at the prompt: drop the line, start a fresh one. */
             got_sigint = 0;
@@ -218,9 +283,11 @@ int dt_repl(struct dt_session *s, int banner)
             break;
         }
         remember(r.line, have_history ? path : NULL);
+        fatal_handlers(0, NULL);
         sigprocmask(SIG_UNBLOCK, &block, NULL);   /* Ctrl-C reaches a running command */
         int rc = dt_run_line(s, r.line, strlen(r.line));
         sigprocmask(SIG_BLOCK, &block, NULL);
+        fatal_handlers(1, NULL);
         free(r.line);
         r.line = NULL;
         got_sigint = 0;
@@ -233,6 +300,8 @@ int dt_repl(struct dt_session *s, int banner)
     if (have_history)
         history_truncate_file(path, HISTORY_MAX);
     clear_history();
+    for (int i = 0; i < NFATAL; i++)
+        sigaction(fatal_signals[i], &old_fatal[i], NULL);
     sigprocmask(SIG_UNBLOCK, &block, NULL);
     sigaction(SIGINT, &old, NULL);
     s->interrupt = NULL;

@@ -13,7 +13,8 @@ int dt_repl(struct dt_session *s, int banner);
 
 /* The history file: $XDG_STATE_HOME/detune/history, else
  * ~/.local/state/detune/history.  Writes it into buf and returns 0, or
- * returns 1 when neither variable is set. */
+ * returns 1 when neither variable is set, 2 when the path does not fit in
+ * len bytes (buf then holds no usable path). */
 int dt_history_path(char *buf, unsigned long len);
 
 #endif

@@ -54,6 +54,7 @@ typedef struct {
     dtp_buf lines;          /* stderr lines of the current figure, '\n'-separated */
     int pass_output;        /* hand stdout to the output callback (dumb terminal) */
     char *terminals;        /* GPVAL_TERMINALS of the running gnuplot */
+    char idle_death[128];   /* how a gnuplot reaped while idle ended, "" none */
 } gp_driver;
 
 /* ---- finding the binary ---- */
@@ -282,7 +283,7 @@ static long now_ms(void)
     return ts.tv_sec * 1000L + ts.tv_nsec / 1000000L;
 }
 
-enum { PUMP_OK = 0, PUMP_TIMEOUT = -1, PUMP_DIED = -2 };
+enum { PUMP_OK = 0, PUMP_TIMEOUT = -1, PUMP_DIED = -2, PUMP_INTERRUPTED = -3 };
 
 /* Split complete stderr lines off gp->errline: the marker line sets *seen,
  * other lines are appended to gp->lines. */
@@ -346,7 +347,9 @@ static void take_out_text(gp_driver *gp, const char *marker, int *seen)
 
 /* Write len bytes of text to gnuplot while reading its stdout and stderr,
  * until everything is written and both markers have been read.  Returns
- * PUMP_OK, PUMP_TIMEOUT or PUMP_DIED. */
+ * PUMP_OK, PUMP_TIMEOUT, PUMP_DIED or PUMP_INTERRUPTED (the sink's
+ * interrupted callback, polled at least once a second: a signal such as
+ * SIGINT also wakes poll at once). */
 static int pump(gp_driver *gp, const char *text, size_t len,
                 const char *outmark, const char *errmark)
 {
@@ -354,6 +357,8 @@ static int pump(gp_driver *gp, const char *text, size_t len,
     size_t done = 0;
     int out_seen = 0, err_seen = 0;
     while (done < len || !out_seen || !err_seen) {
+        if (gp->sink.interrupted && gp->sink.interrupted(gp->sink.interrupt_ctx))
+            return PUMP_INTERRUPTED;
         struct pollfd fds[3];
         int nf = 0, iw = -1;
         fds[nf].fd = gp->from_out; fds[nf].events = POLLIN; nf++;
@@ -440,6 +445,10 @@ static dt_plot_status start_gnuplot(gp_driver *gp, char *err, size_t errlen)
             dtp_seterr(err, errlen, "gnuplot not found (looked on $PATH)");
         return DT_PLOT_ENOGNUPLOT;
     }
+    if (gp->idle_death[0]) {
+        dtp_msg(&gp->sink, DT_PLOT_MSG_WARNING, "%s; starting a new one", gp->idle_death);
+        gp->idle_death[0] = '\0';
+    }
     if (spawn(gp, err, errlen))
         return DT_PLOT_ENOGNUPLOT;
     gp->pass_output = 0;
@@ -462,6 +471,12 @@ static dt_plot_status start_gnuplot(gp_driver *gp, char *err, size_t errlen)
                 break;
             line = nl + 1;
         }
+    }
+    if (r == PUMP_INTERRUPTED) {
+        dtp_seterr(err, errlen, "interrupted while gnuplot (pid %ld) started; it was stopped",
+                   (long)gp->pid);
+        stop_gnuplot(gp, 0);
+        return DT_PLOT_EINTR;
     }
     if (r != PUMP_OK || version == 0) {
         char how[96] = "did not answer";
@@ -776,6 +791,14 @@ static dt_plot_status gp_render_text(gp_driver *gp, const dtp_job *job, char *er
                 st = DT_PLOT_EGNUPLOT;
             break;
         }
+        if (r == PUMP_INTERRUPTED) {
+            report_lines(gp, NULL, 0);
+            dtp_seterr(err, errlen, "interrupted while gnuplot (pid %ld) drew the figure; it "
+                       "was stopped and is started again for the next plot", (long)gp->pid);
+            stop_gnuplot(gp, 0);
+            st = DT_PLOT_EINTR;
+            break;
+        }
         if (r == PUMP_TIMEOUT) {
             report_lines(gp, NULL, 0);
             dtp_seterr(err, errlen, "gnuplot (pid %ld) did not finish the figure within "
@@ -844,6 +867,26 @@ dtp_driver *dtp_gnuplot_new(const char *path, const dtp_sink *sink, int timeout_
     dtp_buf_init(&gp->outtext);
     dtp_buf_init(&gp->lines);
     return &gp->base;
+}
+
+int dtp_gnuplot_reap(dtp_driver *d)
+{
+    gp_driver *gp = (gp_driver *)d;
+    if (gp->pid <= 0)
+        return 0;
+    int status;
+    pid_t r = waitpid(gp->pid, &status, WNOHANG);
+    if (r == 0 || (r < 0 && errno != ECHILD))
+        return 0;
+    char how[64];
+    describe_exit(r == gp->pid ? status : 0, how, sizeof how);
+    snprintf(gp->idle_death, sizeof gp->idle_death, "gnuplot (pid %ld) %s while idle",
+             (long)gp->pid, how);
+    gp->pid = -1;
+    close_pipes(gp);
+    free(gp->terminals);
+    gp->terminals = NULL;
+    return 1;
 }
 
 long dtp_gnuplot_pid(const dtp_driver *d)

@@ -49,7 +49,8 @@ typedef enum {
     DT_PLOT_ENOGNUPLOT,  /* gnuplot could not be run; FILE.dat and FILE.gp written instead */
     DT_PLOT_EGNUPLOT,    /* gnuplot reported an error, died and could not be restarted, or hung */
     DT_PLOT_EIO,         /* a data or script file could not be written */
-    DT_PLOT_ENOMEM       /* allocation failed */
+    DT_PLOT_ENOMEM,      /* allocation failed */
+    DT_PLOT_EINTR        /* interrupted (the interrupted callback) while waiting on gnuplot */
 } dt_plot_status;
 
 /* A short English description of a status (static storage, never NULL). */
@@ -142,6 +143,10 @@ typedef struct {
     /* How long to wait for gnuplot to finish one figure, in milliseconds;
      * 0: 20000.  A gnuplot that does not answer in time is killed. */
     int timeout_ms;
+    /* Polled (at least once a second) while waiting on gnuplot; nonzero
+     * stops the wait: gnuplot is stopped (started again for the next
+     * figure) and the figure returns DT_PLOT_EINTR.  NULL: never. */
+    int (*interrupted)(void *ctx);  void *interrupt_ctx;
 } dt_plotter_options;
 
 typedef struct dt_plotter dt_plotter;
@@ -165,6 +170,12 @@ void dt_plotter_set_driver(dt_plotter *p, dt_plot_driver_kind d);
 
 /* The pid of the running gnuplot, or -1 when none is running. */
 long dt_plotter_gnuplot_pid(const dt_plotter *p);
+
+/* Reap a gnuplot that has exited while no figure was being drawn (call it
+ * while idle, e.g. at a prompt): no zombie is left, nothing is printed now,
+ * and the next figure says how it ended and starts a new one.  Returns 1
+ * when one was reaped, else 0.  NULL is allowed. */
+int dt_plotter_reap(dt_plotter *p);
 
 /* Check settings against this plotter before a long computation: what the
  * next figure would refuse (bad text or size, a window without a display, a

@@ -159,6 +159,7 @@ struct dtp_driver {
 typedef struct {
     dt_plot_message_fn message; void *message_ctx;
     dt_plot_output_fn output;   void *output_ctx;
+    int (*interrupted)(void *ctx); void *interrupt_ctx;
 } dtp_sink;
 
 void dtp_msg(const dtp_sink *s, dt_plot_msg_level level, const char *fmt, ...)
@@ -168,6 +169,8 @@ void dtp_msg(const dtp_sink *s, dt_plot_msg_level level, const char *fmt, ...)
 dtp_driver *dtp_gnuplot_new(const char *path, const dtp_sink *sink, int timeout_ms);
 /* Its process id, or -1 when none runs. */
 long dtp_gnuplot_pid(const dtp_driver *d);
+/* Reap it if it has exited (dt_plotter_reap). */
+int dtp_gnuplot_reap(dtp_driver *d);
 
 /* The data-file writer (datafile.c): its render writes FILE.dat and FILE.gp
  * (job->base) and says nothing; the plotter reports.  Returns NULL when out

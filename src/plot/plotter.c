@@ -54,6 +54,8 @@ dt_plotter *dt_plotter_new(const dt_plotter_options *o)
     p->sink.message_ctx = o->message_ctx;
     p->sink.output = o->output;
     p->sink.output_ctx = o->output_ctx;
+    p->sink.interrupted = o->interrupted;
+    p->sink.interrupt_ctx = o->interrupt_ctx;
     p->timeout_ms = o->timeout_ms;
     if (o->gnuplot && !(p->gnuplot_path = strdup(o->gnuplot))) {
         free(p);
@@ -99,6 +101,11 @@ void dt_plotter_set_driver(dt_plotter *p, dt_plot_driver_kind d)
 long dt_plotter_gnuplot_pid(const dt_plotter *p)
 {
     return p->gnuplot ? dtp_gnuplot_pid(p->gnuplot) : -1;
+}
+
+int dt_plotter_reap(dt_plotter *p)
+{
+    return p && p->gnuplot ? dtp_gnuplot_reap(p->gnuplot) : 0;
 }
 
 /* ---- one figure ---- */
@@ -282,6 +289,10 @@ static dt_plot_status begin(dt_plotter *p, const dt_plot_settings *s,
             return DT_PLOT_ENOMEM;
         }
         dt_plot_status st = p->gnuplot->ready(p->gnuplot, job->why, sizeof job->why);
+        if (st == DT_PLOT_EINTR) {
+            dtp_seterr(err, errlen, "%s", job->why);
+            return st;
+        }
         if (st == DT_PLOT_OK)
             d = p->gnuplot;
         else

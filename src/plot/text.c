@@ -104,6 +104,7 @@ const char *dt_plot_strerror(dt_plot_status s)
     case DT_PLOT_EGNUPLOT:   return "gnuplot failed";
     case DT_PLOT_EIO:        return "a plot file could not be written";
     case DT_PLOT_ENOMEM:     return "out of memory";
+    case DT_PLOT_EINTR:      return "interrupted";
     }
     return "unknown plot status";
 }
