@@ -62,6 +62,26 @@ AS_IF([test -n "$GNUPLOT"],
 AC_PATH_PROG([TMUX], [tmux], [])
 AC_PATH_PROG([GROFF], [groff], [])
 
+# The fuzz target of the command interpreter (tests/fuzz.am, `make fuzz`):
+# built only with a clang that links -fsanitize=fuzzer (with AddressSanitizer
+# and UndefinedBehaviorSanitizer); FUZZ_CC=... chooses another compiler.
+AC_ARG_VAR([FUZZ_CC], [clang used for the libFuzzer target (default: clang on $PATH)])
+AS_IF([test -z "$FUZZ_CC"], [AC_PATH_PROGS([FUZZ_CC], [clang clang-16 clang-15 clang-14], [])])
+dt_fuzzer=no
+AS_IF([test -n "$FUZZ_CC"], [
+  AC_MSG_CHECKING([whether $FUZZ_CC links -fsanitize=fuzzer,address,undefined])
+  cat >conftest-fuzz.c <<'_DT_EOF'
+#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput(const uint8_t *d, size_t n) { (void)d; (void)n; return 0; }
+_DT_EOF
+  AS_IF([$FUZZ_CC -fsanitize=fuzzer,address,undefined conftest-fuzz.c -o conftest-fuzz$EXEEXT >&AS_MESSAGE_LOG_FD 2>&1],
+    [dt_fuzzer=yes])
+  rm -f conftest-fuzz.c conftest-fuzz$EXEEXT
+  AC_MSG_RESULT([$dt_fuzzer])
+])
+AM_CONDITIONAL([HAVE_FUZZER], [test "$dt_fuzzer" = yes])
+
 AC_CONFIG_FILES([
   Makefile
   src/Makefile

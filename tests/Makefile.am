@@ -57,3 +57,4 @@ include $(srcdir)/aero.am
 include $(srcdir)/explore.am
 include $(srcdir)/flutter_cli.am
 include $(srcdir)/plotcli.am
+include $(srcdir)/fuzz.am
