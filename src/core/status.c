@@ -12,6 +12,7 @@ const char *dt_strerror(dt_status s)
     case DT_ELAPACK:    return "LAPACK failure";
     case DT_ENOCONV:    return "no convergence";
     case DT_EINTERRUPT: return "interrupted";
+    case DT_ERESOLUTION: return "beyond the solver's resolution limits (not a lack of memory)";
     }
     return "unknown error";
 }

@@ -12,7 +12,9 @@ typedef enum {
     DT_ESINGULAR,   /* a linear system is singular to working precision */
     DT_ELAPACK,     /* LAPACK reported a failure */
     DT_ENOCONV,     /* an iteration or search did not converge */
-    DT_EINTERRUPT   /* the caller asked the computation to stop */
+    DT_EINTERRUPT,  /* the caller asked the computation to stop */
+    DT_ERESOLUTION  /* the problem needs more than a fixed limit of the solver
+                     * allows (grid pieces, image blades): not a lack of memory */
 } dt_status;
 
 /* A short English description of a status code (static storage, never NULL). */
