@@ -10,7 +10,10 @@ TESTS = \
 	repl.sh \
 	man.sh \
 	examples.sh \
-	update-readme-demo.sh
+	limits.sh \
+	save.sh \
+	plotfile.sh \
+	replsig.sh
 
 check_PROGRAMS = \
 	test_commands
@@ -28,7 +31,11 @@ EXTRA_DIST = \
 	repl.sh \
 	man.sh \
 	examples.sh \
-	update-readme-demo.sh
+	update-readme-demo.sh \
+	limits.sh \
+	save.sh \
+	plotfile.sh \
+	replsig.sh
 
 TEST_EXTENSIONS = .sh
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -53,3 +60,4 @@ include $(srcdir)/indep.am
 include $(srcdir)/explore.am
 include $(srcdir)/flutter_cli.am
 include $(srcdir)/plotcli.am
+include $(srcdir)/fuzz.am
