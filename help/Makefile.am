@@ -24,4 +24,5 @@ dist_help_DATA = \
 	set.txt \
 	show.txt \
 	sweep.txt \
+	tutorial.txt \
 	unset.txt

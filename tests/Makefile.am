@@ -9,6 +9,7 @@ TESTS = \
 	resonance.sh \
 	repl.sh \
 	man.sh \
+	help.sh \
 	examples.sh
 
 check_PROGRAMS = \
@@ -26,6 +27,7 @@ EXTRA_DIST = \
 	resonance.sh \
 	repl.sh \
 	man.sh \
+	help.sh \
 	examples.sh
 
 TEST_EXTENSIONS = .sh

@@ -23,7 +23,8 @@ done
 # The commands, as the help index lists them (from the command table).
 run -e help
 expect 0 "help prints the index" '^Commands' '^$'
-commands=$(sed -n '/^Commands/,/^$/p' <<<"$OUT" | awk 'NR > 1 && NF { print $1 }' | tr -d '[]')
+# (a summary too long for its line goes on below, indented further)
+commands=$(sed -n '/^Commands/,/^$/p' <<<"$OUT" | awk 'NR > 1 && /^  [^ ]/ { print $1 }' | tr -d '[]')
 [ "$(wc -w <<<"$commands")" -ge 9 ]
 ok $? "the index lists the commands" "$OUT"
 # tp_heads SECTION: the heading line of every .TP item of that section.

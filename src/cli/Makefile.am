@@ -22,6 +22,8 @@ libdetunecli_la_SOURCES = \
 	run.c \
 	session.h \
 	session.c \
+	suggest.h \
+	suggest.c \
 	table.h \
 	table.c \
 	cmd_files.c \
