@@ -25,7 +25,8 @@ static void usage(FILE *f)
 "Usage: detune [OPTION]... [FILE]...\n"
 "Flutter analysis of supersonic fan blade cascades.\n"
 "\n"
-"Run the command FILEs in turn (- is standard input), then the -e commands,\n"
+"Run the command FILEs in turn (- is standard input; a bare name that is not\n"
+"here is looked up among the installed examples), then the -e commands,\n"
 "then exit.  With neither, read commands interactively when standard input\n"
 "is a terminal, else read them from standard input.\n"
 "\n"
@@ -35,8 +36,8 @@ static void usage(FILE *f)
 "                          option: exit after FILEs or -e, else the interactive\n"
 "                          session, with the parameters changed in the explorer\n"
 "  -q, --quiet             do not print the banner of an interactive session\n"
-"      --help              display this help and exit\n"
-"      --version           output version information and exit\n"
+"  -h, --help              display this help and exit\n"
+"  -V, --version           output version information and exit\n"
 "\n"
 "Exit status: 0 if every command succeeded, 1 if one failed (a file or -e\n"
 "stops at the first failure), 2 for a bad option.\n"
@@ -78,7 +79,7 @@ int main(int argc, char **argv)
         return 1;
     }
     opterr = 0;   /* our own messages, named detune whatever argv[0] is */
-    while ((opt = getopt_long(argc, argv, ":e:q", longopts, NULL)) != -1) {
+    while ((opt = getopt_long(argc, argv, ":e:qhV", longopts, NULL)) != -1) {
         switch (opt) {
         case 'e': exprs[nexpr++] = optarg; break;
         case 'q': quiet = 1; break;
@@ -111,7 +112,7 @@ int main(int argc, char **argv)
         if (strcmp(argv[i], "-") == 0)
             rc = dt_run_stream(&s, stdin, "stdin");
         else
-            rc = dt_run_file(&s, argv[i]);
+            rc = dt_run_file_or_example(&s, argv[i]);   /* as load does */
     }
     long line = 0;
     for (int i = 0; i < nexpr && rc == 0; i++)

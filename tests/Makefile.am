@@ -10,6 +10,7 @@ TESTS = \
 	repl.sh \
 	man.sh \
 	help.sh \
+	friendly.sh \
 	examples.sh
 
 check_PROGRAMS = \
@@ -28,6 +29,7 @@ EXTRA_DIST = \
 	repl.sh \
 	man.sh \
 	help.sh \
+	friendly.sh \
 	examples.sh
 
 TEST_EXTENSIONS = .sh

@@ -43,8 +43,10 @@ set ratio 1.4|1.4
 set wa 1.05|1.05
 set krange 0.8 1.6|0.8 1.6
 set resband 0.01|0.01
-set format csv|csv
 CASES
+# show honours the format it sets: in CSV, the row of the show table.
+run -e 'set format csv; show format'
+expect 0 "'set format csv' shows 'csv' (as a CSV row)" '^format,csv,,,how tables print' '^$'
 
 # Structural detuning: one blade set at a time, both by default.
 run -e 'set odd mu 180; show mu; show even; show odd'

@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/complete.h"
+#include "cli/suggest.h"
 #include "cli/params.h"
 #include "cli/parse.h"
 #include "cli/run.h"
@@ -400,6 +401,40 @@ static void test_completion(void)
     v = dt_complete(&S, "help ", "de", &files);
     ok(has(v, "detuning"), "help offers topics and parameters");
     dt_strv_free(v);
+    v = dt_complete(&S, "plot ", "", &files);
+    ok(count(v) == 4 && has(v, "aero") && has(v, "locus") && has(v, "kf") && has(v, "pressure"),
+       "'plot ' offers the four figures");
+    dt_strv_free(v);
+    v = dt_complete(&S, "plot kf ", "", &files);
+    ok(has(v, "detuned") && has(v, "alone") && has(v, "main") && !files,
+       "'plot kf ' offers detuned, alone, main");
+    dt_strv_free(v);
+    v = dt_complete(&S, "plot kf 0.1 2 0.1 detuned 10% ", "m", &files);
+    ok(count(v) == 1 && has(v, "main"), "... after other arguments too");
+    dt_strv_free(v);
+    v = dt_complete(&S, "p lo ", "t", &files);
+    ok(count(v) == 1 && has(v, "torsion"), "'p lo t' (abbreviated) completes to torsion");
+    dt_strv_free(v);
+}
+
+/* "did you mean": one edit-distance helper for commands, parameters, values. */
+static void test_suggestions(void)
+{
+    ok(dt_edit_distance("plot", "plot") == 0 && dt_edit_distance("polt", "plot") == 1 &&
+       dt_edit_distance("frmat", "format") == 1 && dt_edit_distance("ratoi", "ratio") == 1 &&
+       dt_edit_distance("kitten", "sitting") == 3 && dt_edit_distance("", "abc") == 3,
+       "edit distance: a swap of neighbours counts 1, the classic cases");
+    static const char *const words[] = { "table", "csv", NULL };
+    ok(dt_suggest_among("cvs", words) && strcmp(dt_suggest_among("cvs", words), "csv") == 0,
+       "cvs suggests csv");
+    ok(dt_suggest_among("json", words) == NULL, "json is close to nothing");
+    char err[300];
+    ok(!dt_command_find("polt", err, sizeof err) && strstr(err, "did you mean 'plot'"),
+       "an unknown command suggests the closest: %s", err);
+    ok(!dt_param_find("solidty", err, sizeof err) && strstr(err, "did you mean 'solidity'"),
+       "an unknown parameter suggests the closest: %s", err);
+    ok(!dt_command_find("zzzz", err, sizeof err) && !strstr(err, "did you mean"),
+       "no suggestion when nothing is close: %s", err);
 }
 
 int main(void)
@@ -412,6 +447,7 @@ int main(void)
     test_exact_round_trip();
     test_parsing();
     test_completion();
+    test_suggestions();
     dt_session_free(&S);
     fclose(S.out);
     fclose(S.err);

@@ -18,15 +18,8 @@ int cmd_load(struct dt_session *s, int argc, char **argv)
 {
     if (argc != 2)
         return dt_error(s, "usage: load FILE");
-    const char *path = argv[1];
-    char example[DT_PATH_MAX + 300];
     /* A bare name that is not here may be one of the examples. */
-    if (!strchr(path, '/') && access(path, F_OK) != 0) {
-        snprintf(example, sizeof example, "%s/examples/%s", s->datadir, path);
-        if (access(example, F_OK) == 0)
-            path = example;
-    }
-    return dt_run_file(s, path);
+    return dt_run_file_or_example(s, argv[1]);
 }
 
 /* Append " NAME VALUE" (or " even NAME V odd NAME V" when the sets differ). */

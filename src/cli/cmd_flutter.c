@@ -20,6 +20,7 @@
 #include "cli/commands.h"
 #include "cli/parse.h"
 #include "cli/session.h"
+#include "cli/suggest.h"
 #include "cli/solver.h"
 #include "cli/table.h"
 
@@ -136,6 +137,10 @@ static int model_arg(struct dt_session *s, int argc, char **argv, const char *us
     }
     if (argc == 2 && !strcmp(argv[1], "coupled"))
         return 0;
+    static const char *const models[] = { "coupled", "sdof", NULL };
+    const char *best = argc == 2 ? dt_suggest_among(argv[1], models) : NULL;
+    if (best)
+        return dt_error(s, "usage: %s (did you mean '%s'?)", usage, best);
     return dt_error(s, "usage: %s", usage);
 }
 

@@ -311,10 +311,12 @@ static int help_text(struct dt_session *s, int argc, char **argv)
     for (char **t = topics; *t; t++)
         dt_suggest_offer(&g, *t);
     dt_suggest_offer(&g, "parameters");
-    snprintf(msg, sizeof msg, "no help on '%s'", dt_printable(topic, shown, sizeof shown));
-    dt_suggest_append(&g, msg, sizeof msg);
+    const char *best = dt_suggest_best(&g);
+    snprintf(msg, sizeof msg, "no help on '%s' (%s%s%stype 'help' for the commands and topics)",
+             dt_printable(topic, shown, sizeof shown), best ? "did you mean '" : "",
+             best ? best : "", best ? "'? " : "");
     dt_strv_free(topics);
-    return dt_error(s, "%s (type 'help' for the commands and topics)", msg);
+    return dt_error(s, "%s", msg);
 }
 
 /* The rows of the terminal on fd, 0 when unknown. */

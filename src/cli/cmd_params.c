@@ -3,12 +3,14 @@
  * parameter needs no change here. */
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli/commands.h"
 #include "cli/params.h"
 #include "cli/parse.h"
 #include "cli/session.h"
+#include "cli/table.h"
 
 /* even / odd / both before a per-set parameter name: returns 1 and the set. */
 static int blade_set_word(const char *w, int *which)
@@ -100,11 +102,62 @@ static void show_set_value(struct dt_session *s, const dt_param *prm, int which)
     show_line(s, prm->name, buf, prm->meaning);
 }
 
+/* show with set format csv: one table, a row per parameter.  value is the
+ * even set's (or the only) value, value_odd the odd set's for a per-set
+ * parameter (empty for a shared one); which: one blade set only. */
+static void show_csv(struct dt_session *s, const dt_param *const *list, int n, int which)
+{
+    dt_table t;
+    if (which < 0)
+        dt_table_begin(&t, s, 5, (const char *const[]){ "name", "value", "value_odd", "unit",
+                                                        "meaning" });
+    else
+        dt_table_begin(&t, s, 4, (const char *const[]){ "name", "value", "unit", "meaning" });
+    for (int i = 0; i < n; i++) {
+        const dt_param *prm = list[i];
+        char even[300], odd[300] = "";
+        int perset = (prm->flags & DT_PARAM_PERSET) != 0;
+        prm->get(prm, &s->p, which >= 0 ? which : DT_SET_E, 0, even, sizeof even);
+        if (which < 0 && perset)
+            prm->get(prm, &s->p, DT_SET_O, 0, odd, sizeof odd);
+        if (which < 0)
+            dt_table_row(&t, "sssss", prm->name, even, odd, prm->unit, prm->meaning);
+        else
+            dt_table_row(&t, "ssss", prm->name, even, prm->unit, prm->meaning);
+    }
+}
+
 int cmd_show(struct dt_session *s, int argc, char **argv)
 {
     char buf[300], err[300];
     int all = argc == 1 || (argc == 2 && strcmp(argv[1], "all") == 0);
     int which;
+    if (s->p.format == DT_FORMAT_CSV) {
+        const dt_param **list = malloc(sizeof *list * (size_t)(dt_param_count + argc));
+        int n = 0, set = -1;
+        if (!list)
+            return dt_error(s, "out of memory");
+        if (argc == 2 && blade_set_word(argv[1], &which) && which != DT_BOTH_SETS) {
+            set = which;
+            for (int i = 0; i < dt_param_count; i++)
+                if ((dt_param_table[i].flags & DT_PARAM_PERSET) &&
+                    !(dt_param_table[i].flags & DT_PARAM_ALIAS))
+                    list[n++] = &dt_param_table[i];
+        } else if (all) {
+            for (int i = 0; i < dt_param_count; i++)
+                if (!(dt_param_table[i].flags & DT_PARAM_ALIAS))
+                    list[n++] = &dt_param_table[i];
+        } else {
+            for (int a = 1; a < argc; a++)
+                if (!(list[n++] = dt_param_find(argv[a], err, sizeof err))) {
+                    free(list);
+                    return dt_error(s, "show: %s", err);
+                }
+        }
+        show_csv(s, list, n, set);
+        free(list);
+        return 0;
+    }
     if (argc == 2 && blade_set_word(argv[1], &which) && which != DT_BOTH_SETS) {
         fprintf(s->out, "%s blade set:\n", which == DT_SET_E ? "even" : "odd");
         for (int i = 0; i < dt_param_count; i++)

@@ -21,6 +21,7 @@
 #include "cli/parse.h"
 #include "cli/session.h"
 #include "cli/solver.h"
+#include "cli/suggest.h"
 #include "plot/plot.h"
 
 /* ---- the session's plotter ---- */
@@ -211,6 +212,17 @@ static int range_args(struct dt_session *s, const char *cmd, char **argv, double
     return 0;
 }
 
+/* " (did you mean 'W'?)" for a word that is none of words, "" when none is
+ * close; in buf. */
+static const char *did_you_mean(const char *word, const char *const *words, char *buf, size_t len)
+{
+    const char *best = dt_suggest_among(word, words);
+    buf[0] = '\0';
+    if (best)
+        snprintf(buf, len, " (did you mean '%s'?)", best);
+    return buf;
+}
+
 /* ---- plot aero ---- */
 
 static int by_value(const void *a, const void *b)
@@ -310,9 +322,11 @@ static int plot_aero(struct dt_session *s, int argc, char **argv)
         else if (strcmp(argv[0], "moment") == 0)
             panels = DT_PLOT_AERO_MOMENT;
         else if (strcmp(argv[0], "all") != 0) {
-            char shown[80];
-            return dt_error(s, "plot aero: '%s' is not lift, moment or all",
-                            dt_printable(argv[0], shown, sizeof shown));
+            static const char *const words[] = { "lift", "moment", "all", NULL };
+            char shown[80], hint[80];
+            return dt_error(s, "plot aero: '%s' is not lift, moment or all%s",
+                            dt_printable(argv[0], shown, sizeof shown),
+                            did_you_mean(argv[0], words, hint, sizeof hint));
         }
     }
     double eps = s->p.cascade.detuning;
@@ -553,9 +567,12 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
         } else if (strcmp(argv[i], "main") == 0) {
             use_main = 1;
         } else {
+            static const char *const words[] = { "detuned", "alone", "main", NULL };
+            char hint[80];
             free(ratio);
-            return dt_error(s, "plot kf: unexpected '%s'; usage: plot kf [FROM TO STEP] "
-                            "[detuned EPS|alone] [main]", dt_printable(argv[i], shown, sizeof shown));
+            return dt_error(s, "plot kf: unexpected '%s'%s; usage: plot kf [FROM TO STEP] "
+                            "[detuned EPS|alone] [main]", dt_printable(argv[i], shown, sizeof shown),
+                            did_you_mean(argv[i], words, hint, sizeof hint));
         }
     }
     if (alone && !isnan(other)) {
@@ -634,8 +651,11 @@ static int plot_pressure(struct dt_session *s, int argc, char **argv)
             number_arg(s, "pressure", "PHASE", argv[i], &phase_deg);
             have_phase = 1;
         } else {
-            return dt_error(s, "plot pressure: unexpected '%s'; usage: plot pressure [PHASE] "
-                            "[even|odd]", dt_printable(argv[i], shown, sizeof shown));
+            static const char *const words[] = { "even", "odd", NULL };
+            char hint[80];
+            return dt_error(s, "plot pressure: unexpected '%s'%s; usage: plot pressure [PHASE] "
+                            "[even|odd]", dt_printable(argv[i], shown, sizeof shown),
+                            did_you_mean(argv[i], words, hint, sizeof hint));
         }
     }
     double k = s->p.k;
@@ -722,9 +742,11 @@ int cmd_plot(struct dt_session *s, int argc, char **argv)
             hits++;
         }
     if (hits != 1) {
-        char shown[80];
-        return dt_error(s, "plot: unknown figure '%s'; %s",
-                        dt_printable(argv[1], shown, sizeof shown), usage);
+        static const char *const words[] = { "aero", "locus", "kf", "pressure", NULL };
+        char shown[80], hint[80];
+        return dt_error(s, "plot: unknown figure '%s'%s; %s",
+                        dt_printable(argv[1], shown, sizeof shown),
+                        did_you_mean(argv[1], words, hint, sizeof hint), usage);
     }
     /* Settings this gnuplot cannot draw with (a window without a display,
      * a missing terminal) fail now, not after a long computation. */

@@ -7,6 +7,7 @@
 
 #include "cli/parse.h"
 #include "cli/session.h"
+#include "cli/suggest.h"
 
 const dt_command dt_commands[] = {
 #define DT_COMMAND(name, abbrev, synopsis, summary, handler, complete) \
@@ -37,7 +38,16 @@ const dt_command *dt_command_find(const char *word, char *err, size_t len)
             if (strncmp(dt_commands[i].name, word, n) == 0)
                 o += (size_t)snprintf(err + o, len - o, " %s", dt_commands[i].name);
     } else {
-        snprintf(err, len, "unknown command '%s' (type 'help' for the list)", shown);
+        dt_suggest g;
+        dt_suggest_init(&g, word);
+        for (int i = 0; i < dt_command_count; i++)
+            dt_suggest_offer(&g, dt_commands[i].name);
+        const char *best = dt_suggest_best(&g);
+        if (best)
+            snprintf(err, len, "unknown command '%s' (did you mean '%s'? type 'help' for the list)",
+                     shown, best);
+        else
+            snprintf(err, len, "unknown command '%s' (type 'help' for the list)", shown);
     }
     return NULL;
 }

@@ -80,6 +80,54 @@ static void complete_set(dt_strv *a, int argc, char **argv, const char *text)
     offer_params(a, text);
 }
 
+/* After `plot`: the figure, then the words of that figure (a FILE after
+ * the words that take one).  words[0] is "plot". */
+static const struct {
+    const char *figure, *words, *file_words;
+} plot_words[] = {
+    { "aero", "lift moment all", "" },
+    { "locus", "bending torsion", "" },
+    { "kf", "detuned alone main", "" },
+    { "pressure", "even odd", "" },
+};
+
+static void complete_words(dt_strv *a, const char *list, const char *text);
+
+static int has_word(const char *list, const char *word)
+{
+    size_t n = strlen(word);
+    for (const char *p = list; (p = strstr(p, word)); p += n)
+        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
+            return 1;
+    return 0;
+}
+
+static void complete_plot(dt_strv *a, int argc, char **argv, const char *text, int *files)
+{
+    int nfig = (int)(sizeof plot_words / sizeof plot_words[0]);
+    if (argc == 1) {
+        for (int i = 0; i < nfig; i++)
+            offer(a, text, plot_words[i].figure);
+        return;
+    }
+    size_t n = strlen(argv[1]);
+    int hit = -1, hits = 0;
+    for (int i = 0; i < nfig; i++)
+        if (n > 0 && strncmp(plot_words[i].figure, argv[1], n) == 0) {
+            hit = i;
+            hits++;
+        }
+    if (hits != 1)
+        return;
+    if (argc > 2 && plot_words[hit].file_words[0] &&
+        has_word(plot_words[hit].file_words, argv[argc - 1])) {
+        *files = 1;
+        return;
+    }
+    complete_words(a, plot_words[hit].words, text);
+    complete_words(a, plot_words[hit].file_words, text);
+}
+
 static void complete_words(dt_strv *a, const char *list, const char *text)
 {
     char word[64];
@@ -127,6 +175,8 @@ char **dt_complete(struct dt_session *s, const char *before, const char *text, i
             offer(&a, text, "even");
             offer(&a, text, "odd");
             offer_params(&a, text);
+        } else if (!strcmp(spec, "@plot")) {
+            complete_plot(&a, w.argc, w.argv, text, files);
         } else if (!strcmp(spec, "@topic")) {
             if (w.argc == 1) {
                 for (int i = 0; i < dt_command_count; i++)

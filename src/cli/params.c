@@ -2,6 +2,7 @@
  * functions that set and print each value.  set, show, save, completion and
  * help are all driven from dt_param_table below. */
 #include "cli/params.h"
+#include "cli/suggest.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -124,6 +125,13 @@ static int refuse(const dt_param *prm, const char *word, const char *why, char *
     snprintf(err, len, "%s = %s %s: %s must be %s", prm->name,
              dt_printable(word, shown, sizeof shown), why, prm->name,
              dt_param_range(prm, range, sizeof range));
+    if (prm->choices) {   /* a word value: the closest word */
+        dt_suggest g;
+        dt_suggest_init(&g, word);
+        for (int i = 0; prm->choices[i]; i++)
+            dt_suggest_offer(&g, prm->choices[i]);
+        dt_suggest_append(&g, err, len);
+    }
     return 1;
 }
 
@@ -535,8 +543,17 @@ const dt_param *dt_param_find(const char *name, char *err, size_t len)
             if (strncmp(dt_param_table[i].name, name, n) == 0)
                 o += (size_t)snprintf(err + o, len - o, " %s", dt_param_table[i].name);
     } else {
-        snprintf(err, len, "unknown parameter '%s' (type 'help set' for the list)",
-                 dt_printable(name, shown, sizeof shown));
+        dt_suggest g;
+        dt_suggest_init(&g, name);
+        for (int i = 0; i < dt_param_count; i++)
+            dt_suggest_offer(&g, dt_param_table[i].name);
+        const char *best = dt_suggest_best(&g);
+        if (best)
+            snprintf(err, len, "unknown parameter '%s' (did you mean '%s'? type 'help set' for "
+                     "the list)", dt_printable(name, shown, sizeof shown), best);
+        else
+            snprintf(err, len, "unknown parameter '%s' (type 'help set' for the list)",
+                     dt_printable(name, shown, sizeof shown));
     }
     return NULL;
 }

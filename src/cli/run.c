@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli/commands.h"
 #include "cli/parse.h"
@@ -104,6 +105,17 @@ int dt_run_file(struct dt_session *s, const char *path)
     int rc = dt_run_stream(s, f, path);
     fclose(f);
     return rc;
+}
+
+int dt_run_file_or_example(struct dt_session *s, const char *path)
+{
+    char example[DT_PATH_MAX + 300];
+    if (!strchr(path, '/') && access(path, F_OK) != 0) {
+        snprintf(example, sizeof example, "%s/examples/%s", s->datadir, path);
+        if (access(example, F_OK) == 0)
+            path = example;
+    }
+    return dt_run_file(s, path);
 }
 
 int dt_run_text(struct dt_session *s, const char *text, const char *name, long *line)

@@ -62,6 +62,15 @@ const char *dt_suggest_best(const dt_suggest *g)
     return g->best;
 }
 
+const char *dt_suggest_among(const char *word, const char *const *words)
+{
+    dt_suggest g;
+    dt_suggest_init(&g, word);
+    for (int i = 0; words[i]; i++)
+        dt_suggest_offer(&g, words[i]);
+    return dt_suggest_best(&g);
+}
+
 char *dt_suggest_append(const dt_suggest *g, char *buf, size_t len)
 {
     const char *best = dt_suggest_best(g);

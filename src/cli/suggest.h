@@ -30,6 +30,9 @@ void dt_suggest_offer(dt_suggest *g, const char *candidate);
  * word has letters; NULL otherwise.  The first of equally close ones wins. */
 const char *dt_suggest_best(const dt_suggest *g);
 
+/* The closest of the NULL-terminated words, or NULL (dt_suggest_best). */
+const char *dt_suggest_among(const char *word, const char *const *words);
+
 /* Append " (did you mean 'BEST'?)" to the message in buf when there is a
  * suggestion; returns buf. */
 char *dt_suggest_append(const dt_suggest *g, char *buf, size_t len);

@@ -10,17 +10,50 @@
 
 enum { MIN_WIDTH = 12 };
 
+/* One CSV field: quoted (RFC 4180) when it holds a comma, a quote or a
+ * line break. */
+static void csv_cell(FILE *f, const char *cell)
+{
+    if (!cell[strcspn(cell, ",\"\r\n")]) {
+        fputs(cell, f);
+        return;
+    }
+    fputc('"', f);
+    for (; *cell; cell++) {
+        if (*cell == '"')
+            fputc('"', f);
+        fputc(*cell, f);
+    }
+    fputc('"', f);
+}
+
 void dt_table_begin(dt_table *t, struct dt_session *s, int ncols, const char *const *names)
 {
     t->s = s;
     t->ncols = ncols < DT_TABLE_MAXCOLS ? ncols : DT_TABLE_MAXCOLS;
     t->csv = s->p.format == DT_FORMAT_CSV;
+    if (t->csv) {
+        /* Several tables in one CSV stream: each starts with its header,
+         * and one of other columns than the table before it also after a
+         * blank line (help set). */
+        char header[sizeof s->csv_header];
+        size_t o = 0;
+        header[0] = '\0';
+        for (int i = 0; i < t->ncols && o < sizeof header; i++)
+            o += (size_t)snprintf(header + o, sizeof header - o, "%s%s", i ? "," : "", names[i]);
+        if (s->csv_stream == s->out && strcmp(header, s->csv_header) != 0)
+            fputc('\n', s->out);
+        s->csv_stream = s->out;
+        snprintf(s->csv_header, sizeof s->csv_header, "%s", header);
+    }
     for (int i = 0; i < t->ncols; i++) {
         int w = (int)strlen(names[i]);
         t->width[i] = w > MIN_WIDTH ? w : MIN_WIDTH;
-        if (t->csv)
-            fprintf(s->out, "%s%s", i ? "," : "", names[i]);
-        else
+        if (t->csv) {
+            if (i)
+                fputc(',', s->out);
+            csv_cell(s->out, names[i]);
+        } else
             fprintf(s->out, "%s%*s", i ? "  " : "", t->width[i], names[i]);
     }
     fputc('\n', s->out);
@@ -48,9 +81,11 @@ void dt_table_row(dt_table *t, const char *types, ...)
         case 'd': snprintf(buf, sizeof buf, "%d", va_arg(ap, int)); break;
         default:  cell = va_arg(ap, const char *); break;
         }
-        if (t->csv)
-            fprintf(t->s->out, "%s%s", i ? "," : "", cell);
-        else
+        if (t->csv) {
+            if (i)
+                fputc(',', t->s->out);
+            csv_cell(t->s->out, cell);
+        } else
             fprintf(t->s->out, "%s%*s", i ? "  " : "", t->width[i], cell);
     }
     va_end(ap);
