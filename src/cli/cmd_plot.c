@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include "cli/commands.h"
@@ -69,6 +70,22 @@ static dt_plotter *session_plotter(struct dt_session *s)
     return s->plotter;
 }
 
+/* The columns of the terminal text figures are printed on: COLUMNS when
+ * set, else the width of the output's tty, else 80. */
+static int text_columns(const struct dt_session *s)
+{
+    const char *c = getenv("COLUMNS");
+    char *end;
+    long n = c && *c ? strtol(c, &end, 10) : 0;
+    if (c && *c && *end == '\0' && n > 0 && n <= 10000)
+        return (int)n;
+    struct winsize ws;
+    int fd = fileno(s->out);
+    if (fd >= 0 && isatty(fd) && ioctl(fd, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0)
+        return ws.ws_col;
+    return 80;
+}
+
 /* The plot layer's settings from the session's parameters (pointing into
  * them: valid while s->p is unchanged). */
 static void plot_settings(const struct dt_session *s, dt_plot_settings *ps)
@@ -82,6 +99,8 @@ static void plot_settings(const struct dt_session *s, dt_plot_settings *ps)
     ps->title = p->plot_title;
     ps->xlabel = p->plot_xlabel;
     ps->ylabel = p->plot_ylabel;
+    ps->csv = s->plot_data;
+    ps->text_columns = text_columns(s);
 }
 
 /* Report a figure's status: 0 when drawn, else 1 with the message.  Without
@@ -748,6 +767,23 @@ int cmd_plot(struct dt_session *s, int argc, char **argv)
                         dt_printable(argv[1], shown, sizeof shown),
                         did_you_mean(argv[1], words, hint, sizeof hint), usage);
     }
+    /* data FILE, anywhere after the figure: the figure's numbers as CSV
+     * too (plot.h); the other words go to the figure. */
+    int nargs = 0;
+    const char *data = NULL;
+    for (int i = 2; i < argc; i++) {
+        if (strcmp(argv[i], "data") == 0) {
+            if (i + 1 >= argc || !argv[i + 1][0])
+                return dt_error(s, "plot %s: data needs a FILE (the CSV file to write)",
+                                figures[hit].name);
+            if (data)
+                return dt_error(s, "plot %s: data given twice", figures[hit].name);
+            data = argv[++i];
+            continue;
+        }
+        argv[2 + nargs++] = argv[i];
+    }
+    argc = 2 + nargs;
     /* Settings this gnuplot cannot draw with (a window without a display,
      * a missing terminal) fail now, not after a long computation. */
     dt_plotter *pl = session_plotter(s);
@@ -759,5 +795,8 @@ int cmd_plot(struct dt_session *s, int argc, char **argv)
     dt_plot_status st = dt_plot_prepare(pl, &ps, err, sizeof err);
     if (st != DT_PLOT_OK)
         return plot_result(s, figures[hit].name, st, err);
-    return figures[hit].draw(s, argc - 2, argv + 2);
+    s->plot_data = data;
+    int rc = figures[hit].draw(s, argc - 2, argv + 2);
+    s->plot_data = NULL;
+    return rc;
 }

@@ -85,10 +85,10 @@ static void complete_set(dt_strv *a, int argc, char **argv, const char *text)
 static const struct {
     const char *figure, *words, *file_words;
 } plot_words[] = {
-    { "aero", "lift moment all", "" },
-    { "locus", "bending torsion", "" },
-    { "kf", "detuned alone main", "" },
-    { "pressure", "even odd", "" },
+    { "aero", "lift moment all", "data" },
+    { "locus", "bending torsion", "data" },
+    { "kf", "detuned alone main", "data" },
+    { "pressure", "even odd", "data" },
 };
 
 static void complete_words(dt_strv *a, const char *list, const char *text);

@@ -40,6 +40,7 @@ struct dt_session {
      * (gnuplot's messages go to err, the dumb terminal's text to out);
      * freed by dt_session_free. */
     struct dt_plotter *plotter;
+    const char *plot_data;   /* plot ... data FILE: the running figure's CSV */
     /* ---- end of plotting ---- */
 };
 

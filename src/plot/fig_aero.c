@@ -30,12 +30,16 @@ dt_plot_status dt_plot_aero(dt_plotter *p, const dt_plot_settings *s,
     /* The columns of the `aero` command's CSV table. */
     int blk = dtp_block_new(sc, "aero", "beta_deg lhh_re lhh_im lha_re lha_im "
                             "lah_re lah_im laa_re laa_im");
+    dtp_block_columns(sc, blk, "beta_deg,lhh_re,lhh_im,lha_re,lha_im,lah_re,lah_im,laa_re,laa_im",
+                      "coefficients");
     /* The flagged phases again, as a second block drawn with dots. */
     int mblk = -1, nmarked = 0;
     for (int i = 0; d->marked && i < d->n; i++)
         nmarked += d->marked[i] != 0;
     if (nmarked && !sc->dumb)
         mblk = dtp_block_new(sc, "rotor", "the rotor's phases: same columns");
+    dtp_block_columns(sc, mblk, "beta_deg,lhh_re,lhh_im,lha_re,lha_im,lah_re,lah_im,laa_re,laa_im",
+                      "rotor phases");
     double lo = INFINITY, hi = -INFINITY;
     for (int i = 0; i < d->n; i++) {
         const dt_tuned_coefs *c = &d->coef[i];

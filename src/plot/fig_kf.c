@@ -60,6 +60,7 @@ dt_plot_status dt_plot_kf(dt_plotter *p, const dt_plot_settings *s,
     for (int i = 0; i < nseries; i++) {
         const dt_plot_kf_series *c = &series[i];
         int blk = dtp_block_new(sc, "kf", "omega_h/omega_alpha  k_f  (a blank line: no k_f)");
+        dtp_block_columns(sc, blk, "ratio,kf", c->name ? c->name : "");
         int rows = 0;
         for (int j = 0; j < c->n; j++) {
             if (isfinite(c->ratio[j]) && isfinite(c->kf[j])) {

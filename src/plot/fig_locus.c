@@ -71,6 +71,8 @@ dt_plot_status dt_plot_locus(dt_plotter *p, const dt_plot_settings *s,
     dtp_script *sc = &job.script;
     int lines = dtp_block_new(sc, "branches", "Re(omega/omega_a) Im(omega/omega_a) k phase_deg "
                               "torsion; one branch (phase, mode) per paragraph");
+    /* CSV: one segment per branch */
+    dtp_block_columns(sc, lines, "re,im,k,phase_deg,torsion", "branches");
     int pts[2];
     pts[0] = dtp_block_new(sc, "bending", "Re Im k phase_deg: bending modes");
     pts[1] = dtp_block_new(sc, "torsion", "Re Im k phase_deg: torsion modes");

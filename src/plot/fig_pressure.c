@@ -36,6 +36,7 @@ dt_plot_status dt_plot_pressure(dt_plotter *p, const dt_plot_settings *s,
         if (!panel[k].dp)
             continue;
         blk[k] = dtp_block_new(sc, panel[k].name, "x/C  Re dp  Im dp  (dp in rho U^2)");
+        dtp_block_columns(sc, blk[k], "x,dp_re,dp_im", panel[k].name);
         for (int i = 0; i < d->n; i++)
             dtp_rowf(sc, blk[k], "%s %s %s\n", dtp_num(a, d->x[i]),
                      dtp_num(b, creal(panel[k].dp[i])), dtp_num(c, cimag(panel[k].dp[i])));

@@ -85,6 +85,17 @@ typedef struct {
     /* Base name (no extension) of the data-file writer's FILE.dat/FILE.gp.
      * NULL or "": the output name without its extension, else detune-FIGURE. */
     const char *datafile;
+    /* A CSV file to write the figure's numbers to, as they are sent to
+     * gnuplot (NULL or "": none).  One table per kind of data, each with
+     * its header series,segment,COLUMNS...: series names the curve (its
+     * legend) or the set of points, segment counts the pieces of a curve
+     * that breaks (1, 2, ...); tables of other columns follow after a blank
+     * line.  Written before drawing, also when gnuplot cannot run. */
+    const char *csv;
+    /* The width in columns of the text terminal a dumb figure is printed
+     * on (COLUMNS, the tty); 0: not known.  A dumb figure of default size
+     * is one column narrower than this (79 for 80 columns, 80 when 0). */
+    int text_columns;
 } dt_plot_settings;
 
 /* Fill s with the defaults (terminal AUTO, no output, default size and labels).

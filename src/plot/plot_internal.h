@@ -48,6 +48,8 @@ void dtp_seterr(char *err, size_t errlen, const char *fmt, ...)
 typedef struct {
     char name[32];   /* datablock name without '$' */
     dtp_buf text;    /* comment lines and rows */
+    char columns[256];   /* CSV column names of the rows ("ratio,kf"); "": not exported */
+    char series[128];    /* what the rows are, in the CSV's series column */
 } dtp_block;
 
 typedef struct {
@@ -67,6 +69,14 @@ void dtp_script_free(dtp_script *sc);
 /* A new datablock named dt_NAME_INDEX with a first comment line; returns its index
  * or -1 when there are too many (the script is marked failed). */
 int dtp_block_new(dtp_script *sc, const char *name, const char *comment);
+/* Name the columns of block blk's rows for the CSV export (comma-separated
+ * names, one per number of a row) and what the rows are (a legend text). */
+void dtp_block_columns(dtp_script *sc, int blk, const char *columns, const char *series);
+
+/* Write every block with columns to path as CSV (plot.h: dt_plot_settings
+ * csv).  Returns 0, or -1 with errno set. */
+int dtp_script_csv(const dtp_script *sc, const char *path);
+
 /* Append one row (the caller supplies the newline). */
 void dtp_rowf(dtp_script *sc, int blk, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));

@@ -7,6 +7,7 @@
 #endif
 #include "plot_internal.h"
 
+#include <errno.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -201,6 +202,11 @@ static dt_plot_status resolve_terminal(dt_plotter *p, dtp_driver *d, dtp_job *jo
     } else if (dumb) {
         job->width = fig->dumb_width;
         job->height = fig->dumb_height;
+        /* as wide as the terminal it is printed on, less the last column
+         * (which would wrap on some terminals) */
+        if (s->text_columns > 0)
+            job->width = s->text_columns - 1 < 10 ? 10 : s->text_columns - 1 > 1000 ? 1000
+                                                                          : s->text_columns - 1;
     } else if (t == DT_TERM_PDF) {
         /* points: the pixel default at 96 dpi, the usual screen density */
         job->width = fig->width * 72 / 96;
@@ -356,8 +362,14 @@ dt_plot_status dtp_finish(dt_plotter *p, dtp_job *job, char *err, size_t errlen)
     } else if (job_oom(job)) {
         dtp_seterr(err, errlen, "out of memory building the %s figure", job->figure);
         st = DT_PLOT_ENOMEM;
+    } else if (job->settings.csv && job->settings.csv[0] &&
+               dtp_script_csv(&job->script, job->settings.csv) != 0) {
+        dtp_seterr(err, errlen, "cannot write '%s': %s", job->settings.csv, strerror(errno));
+        st = DT_PLOT_EIO;
     } else {
         const char *base = dtp_buf_str(&job->base);
+        if (job->settings.csv && job->settings.csv[0])
+            dtp_msg(&p->sink, DT_PLOT_MSG_INFO, "wrote %s", job->settings.csv);
         if (job->driver != p->datafile) {
             st = job->driver->render(job->driver, job, err, errlen);
             if (st == DT_PLOT_OK && job->is_file)

@@ -43,6 +43,77 @@ int dtp_block_new(dtp_script *sc, const char *name, const char *comment)
     return i;
 }
 
+void dtp_block_columns(dtp_script *sc, int blk, const char *columns, const char *series)
+{
+    if (blk < 0 || blk >= sc->nblocks)
+        return;
+    snprintf(sc->block[blk].columns, sizeof sc->block[blk].columns, "%s", columns);
+    snprintf(sc->block[blk].series, sizeof sc->block[blk].series, "%s", series ? series : "");
+}
+
+static void csv_field(FILE *f, const char *text)
+{
+    if (!text[strcspn(text, ",\"\r\n")]) {
+        fputs(text, f);
+        return;
+    }
+    fputc('"', f);
+    for (; *text; text++) {
+        if (*text == '"')
+            fputc('"', f);
+        fputc(*text, f);
+    }
+    fputc('"', f);
+}
+
+int dtp_script_csv(const dtp_script *sc, const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    const char *last = NULL;
+    for (int i = 0; i < sc->nblocks; i++) {
+        const dtp_block *b = &sc->block[i];
+        if (!b->columns[0])
+            continue;
+        /* blocks of the same columns share one table */
+        if (!last || strcmp(last, b->columns) != 0) {
+            fprintf(f, "%sseries,segment,%s\n", last ? "\n" : "", b->columns);
+            last = b->columns;
+        }
+        int segment = 1, rows = 0;
+        for (const char *line = dtp_buf_str(&b->text); *line;) {
+            size_t n = strcspn(line, "\n");
+            if (n == 0) {
+                if (rows)   /* a blank line: the curve breaks */
+                    segment++;
+                rows = 0;
+            } else if (line[0] != '#') {
+                csv_field(f, b->series);
+                fprintf(f, ",%d", segment);
+                /* the numbers as gnuplot reads them, commas for blanks */
+                for (size_t j = 0; j < n;) {
+                    size_t w = strspn(line + j, " \t");
+                    j += w;
+                    size_t m = strcspn(line + j, " \t\n");
+                    if (m)
+                        fprintf(f, ",%.*s", (int)m, line + j);
+                    j += m;
+                    if (!m)
+                        break;
+                }
+                fputc('\n', f);
+                rows++;
+            }
+            line += n + (line[n] == '\n');
+        }
+    }
+    int bad = ferror(f);
+    if (fclose(f) != 0 || bad)
+        return -1;
+    return 0;
+}
+
 void dtp_rowf(dtp_script *sc, int blk, const char *fmt, ...)
 {
     if (blk < 0 || blk >= sc->nblocks)
