@@ -3,13 +3,14 @@
  * through the session's solver and flutter problem (cli/solver.h).
  *   plot aero [lift|moment]         tuned l_hh, l_ha, l_ah, l_aa against beta
  *   plot locus [FROM TO STEP]       root locus over a list of k
- *   plot kf [FROM TO STEP] [detuned EPS|alone] [main]
+ *   plot kf [FROM TO STEP] [detuned EPS|alone] [main] [seed FILE]
  *                                   k_f against omega_h/omega_alpha
  *   plot pressure [PHASE] [even|odd]  chordwise pressure jump at the current k
  * The settings (terminal, size, output, title, xlabel, ylabel) are
  * parameters (params.c); help/plot.txt explains all of it to the user.
  * User text reaches gnuplot only as plot.h's quoted strings: nothing typed
  * here is ever passed to gnuplot as a command. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -471,6 +472,8 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
 typedef struct {
     double eps;
     double *kf, *kf_sdof;
+    unsigned char *brk, *mark;   /* per ratio: the interval switched, resonance-driven */
+    int tuned;
     char name[2][96];
 } kf_rotor;
 
@@ -536,9 +539,23 @@ static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ra
             snprintf(who, sizeof who, "ε = %g", eps);
         snprintf(out->name[0], sizeof out->name[0], "%s, coupled", who);
         snprintf(out->name[1], sizeof out->name[1], "%s, SDOF torsion", who);
+        out->tuned = eps == 0.0 && !structural;
         for (int i = 0; i < n; i++) {
-            out->kf[i] = use_main ? rows[i].coupled.main.kf : rows[i].coupled.strict.kf;
+            const dt_flutter_boundary *b = use_main ? &rows[i].coupled.main
+                                                    : &rows[i].coupled.strict;
+            out->kf[i] = b->kf;
             out->kf_sdof[i] = use_main ? rows[i].sdof.main.kf : rows[i].sdof.strict.kf;
+            out->mark[i] = !isnan(b->kf) && b->n > 0 && b->iv[0].resonance;
+            /* the critical interval switched: another phase or mode type
+             * sets k_f than at the ratio before */
+            out->brk[i] = 0;
+            if (i > 0 && !isnan(b->kf)) {
+                const dt_flutter_boundary *p0 = use_main ? &rows[i - 1].coupled.main
+                                                         : &rows[i - 1].coupled.strict;
+                out->brk[i] = !isnan(p0->kf) && p0->n > 0 && b->n > 0 &&
+                              (p0->iv[0].phase_index != b->iv[0].phase_index ||
+                               p0->iv[0].type != b->iv[0].type);
+            }
         }
         progress_done(pl);
         kf_gaps(s, out->name[0], ratio, rows, n, use_main, 0);
@@ -547,6 +564,55 @@ static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ra
     free(rows);
     s->p.cascade.detuning = saved;
     return rc;
+}
+
+/* The published points of a seed FILE (CSV x_alpha,eps,ratio,kf,mode as
+ * examples/seed_table1.csv; a bare name not here is looked up among the
+ * examples) whose x_alpha and eps are the given ones, into ratio[] and kf[]
+ * (room for cap).  Returns the count, or -1 after reporting. */
+static int read_seed(struct dt_session *s, const char *path, double xalpha, double eps,
+                     double *ratio, double *kf, int cap)
+{
+    char example[DT_PATH_MAX + 300];
+    if (!strchr(path, '/') && access(path, F_OK) != 0) {
+        snprintf(example, sizeof example, "%s/examples/%s", s->datadir, path);
+        if (access(example, F_OK) == 0)
+            path = example;
+    }
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return dt_error(s, "plot kf: seed: cannot open '%s': %s", path, strerror(errno)), -1;
+    char line[512];
+    int n = 0, header = 0;
+    long lineno = 0;
+    while (fgets(line, sizeof line, f)) {
+        lineno++;
+        line[strcspn(line, "\r\n")] = '\0';
+        if (line[0] == '#' || line[0] == '\0')
+            continue;
+        if (!header) {
+            header = 1;
+            if (strncmp(line, "x_alpha,eps,ratio,kf", 20) != 0) {
+                fclose(f);
+                return dt_error(s, "plot kf: seed: %s:%ld: the header must begin "
+                                "x_alpha,eps,ratio,kf (as examples/seed_table1.csv)", path,
+                                lineno), -1;
+            }
+            continue;
+        }
+        double xa, e, r, k;
+        if (sscanf(line, "%lf,%lf,%lf,%lf", &xa, &e, &r, &k) != 4) {
+            fclose(f);
+            return dt_error(s, "plot kf: seed: %s:%ld: not x_alpha,eps,ratio,kf numbers", path,
+                            lineno), -1;
+        }
+        if (fabs(xa - xalpha) < 1e-9 && fabs(e - eps) < 1e-9 && n < cap) {
+            ratio[n] = r;
+            kf[n++] = k;
+        }
+    }
+    fclose(f);
+    return n;
 }
 
 static int plot_kf(struct dt_session *s, int argc, char **argv)
@@ -560,6 +626,7 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
     }
     double other = NAN;   /* the comparison rotor's detuning, NAN: none */
     int alone = 0, use_main = 0;
+    const char *seed = NULL;
     double eps = s->p.cascade.detuning;
     for (; i < argc; i++) {
         char shown[80];
@@ -585,12 +652,14 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
             alone = 1;
         } else if (strcmp(argv[i], "main") == 0) {
             use_main = 1;
+        } else if (strcmp(argv[i], "seed") == 0 && i + 1 < argc) {
+            seed = argv[++i];
         } else {
-            static const char *const words[] = { "detuned", "alone", "main", NULL };
+            static const char *const words[] = { "detuned", "alone", "main", "seed", NULL };
             char hint[80];
             free(ratio);
             return dt_error(s, "plot kf: unexpected '%s'%s; usage: plot kf [FROM TO STEP] "
-                            "[detuned EPS|alone] [main]", dt_printable(argv[i], shown, sizeof shown),
+                            "[detuned EPS|alone] [main] [seed FILE]", dt_printable(argv[i], shown, sizeof shown),
                             did_you_mean(argv[i], words, hint, sizeof hint));
         }
     }
@@ -611,27 +680,65 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
         other = 0.0;
     int nrot = isnan(other) || other == eps ? 1 : 2;
     kf_rotor rot[2];
-    double *buf = malloc(sizeof *buf * (size_t)n * 4);
-    if (!buf) {
+    enum { SEED_MAX = 200 };
+    double *buf = malloc(sizeof *buf * ((size_t)n * 4 + 4 * SEED_MAX));
+    unsigned char *flags = malloc((size_t)n * 4);
+    if (!buf || !flags) {
+        free(buf);
+        free(flags);
         free(ratio);
         return dt_error(s, "out of memory");
     }
+    double *seed_r[2] = { buf + (size_t)n * 4, buf + (size_t)n * 4 + SEED_MAX };
+    double *seed_k[2] = { seed_r[1] + SEED_MAX, seed_r[1] + 2 * SEED_MAX };
+    int nseed[2] = { 0, 0 };
     progress_line pl = { s, "kf", -1, 0, 1 };
     int rc = 0;
     for (int j = 0; j < nrot && !rc; j++) {
         rot[j].eps = j == 0 ? eps : other;
         rot[j].kf = buf + (size_t)n * 2 * j;
         rot[j].kf_sdof = rot[j].kf + n;
+        rot[j].brk = flags + (size_t)n * 2 * j;
+        rot[j].mark = rot[j].brk + n;
+        if (seed && (nseed[j] = read_seed(s, seed, s->p.set[DT_SET_E].xalpha, rot[j].eps,
+                                          seed_r[j], seed_k[j], SEED_MAX)) < 0) {
+            rc = 1;
+            break;
+        }
         pl.base = (double)j / nrot;
         pl.span = 1.0 / nrot;
         rc = sweep_rotor(s, rot[j].eps, n, ratio, use_main, &rot[j], &pl);
     }
     if (!rc) {
-        dt_plot_kf_series sr[4];
+        dt_plot_kf_series sr[6];
+        char seed_name[2][120];
         int ns = 0;
-        for (int j = 0; j < nrot; j++) {
-            sr[ns++] = (dt_plot_kf_series){ rot[j].name[0], n, ratio, rot[j].kf, 0, j + 1 };
-            sr[ns++] = (dt_plot_kf_series){ rot[j].name[1], n, ratio, rot[j].kf_sdof, 1, j + 1 };
+        /* the tuned rotor last, on top of the detuned one */
+        int order[2] = { 0, 1 };
+        if (nrot == 2 && rot[0].tuned) {
+            order[0] = 1;
+            order[1] = 0;
+        }
+        for (int o = 0; o < nrot; o++) {
+            int j = order[o];
+            sr[ns++] = (dt_plot_kf_series){ rot[j].name[1], n, ratio, rot[j].kf_sdof, 1, j + 1,
+                                            NULL, NULL, 0 };
+            sr[ns++] = (dt_plot_kf_series){ rot[j].name[0], n, ratio, rot[j].kf, 0, j + 1,
+                                            rot[j].brk, rot[j].mark, 0 };
+        }
+        for (int j = 0; j < nrot && seed; j++) {
+            if (nseed[j] == 0) {
+                dt_warn(s, "plot kf: seed %s: no row with x_alpha = %g and eps = %g", seed,
+                        s->p.set[DT_SET_E].xalpha, rot[j].eps);
+                continue;
+            }
+            snprintf(seed_name[j], sizeof seed_name[j], "published, %s", rot[j].tuned ? "tuned"
+                     : rot[j].name[0]);
+            char *comma = rot[j].tuned ? NULL : strstr(seed_name[j], ", coupled");
+            if (comma)
+                *comma = '\0';
+            sr[ns++] = (dt_plot_kf_series){ seed_name[j], nseed[j], seed_r[j], seed_k[j], 0, j + 1,
+                                            NULL, NULL, 1 };
         }
         char cas[120], st[200], note[500];
         cascade_words(s, cas, sizeof cas);
@@ -647,6 +754,7 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
                      : 1;
     }
     free(buf);
+    free(flags);
     free(ratio);
     return rc;
 }

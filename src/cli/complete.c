@@ -87,7 +87,7 @@ static const struct {
 } plot_words[] = {
     { "aero", "lift moment all", "data" },
     { "locus", "bending torsion", "data" },
-    { "kf", "detuned alone main", "data" },
+    { "kf", "detuned alone main", "seed data" },
     { "pressure", "even odd", "data" },
 };
 

@@ -245,10 +245,17 @@ typedef struct {
     const double *kf;       /* k_f; NaN where none exists (the curve breaks there) */
     int dashed;             /* 0 solid (e.g. coupled), 1 dashed (e.g. SDOF) */
     int color;              /* 1..8 a fixed palette entry; 0 the series' own index */
+    const unsigned char *brk;   /* n flags or NULL: nonzero breaks the curve before
+                                   point j (the critical interval switched there:
+                                   a jump, not a steep line) */
+    const unsigned char *mark;  /* n flags or NULL: point j is resonance-driven,
+                                   drawn circled (one legend entry for all) */
+    int points;             /* 1: symbols only, no line (published values) */
 } dt_plot_kf_series;
 
 /* k_f against omega_h/omega_alpha (seed figs 7, 11-15): several named series
- * overlaid, NaN points skipped. */
+ * overlaid, NaN points skipped.  The y range is padded so that it spans at
+ * least a quarter of the largest k_f: small differences look small. */
 dt_plot_status dt_plot_kf(dt_plotter *p, const dt_plot_settings *s,
                           const dt_plot_kf_series *series, int nseries,
                           const char *note, char *err, size_t errlen);
