@@ -54,12 +54,14 @@ run -e "$B; set terminal dumb; plot locus 0.8 1.6 0.2 data locus.csv"
 expect 0 "plot locus ... data locus.csv" '' ''
 head -n 1 locus.csv | grep -qx 'series,segment,re,im,k,phase_deg,torsion'
 ok $? "locus.csv has its header" "$(head -n 2 locus.csv)"
-# 12 phases x 2 modes = 24 branches of 5 k each
-nseg=$(tail -n +2 locus.csv | cut -d, -f2 | sort -un | wc -l)
-nrow=$(($(wc -l <locus.csv) - 1))
-[ "$nseg" -eq 24 ] && [ "$nrow" -eq 120 ]
+# 12 phases x 2 modes = 24 branches of 5 k each (a branch broken at a
+# resonance is more than one segment: figlocus.sh)
+branches=$(awk '/^series,segment,re,im,k,phase_deg,torsion$/ { on = 1; next } /^$/ { on = 0 } on' locus.csv)
+nseg=$(cut -d, -f2 <<<"$branches" | sort -un | wc -l)
+nrow=$(grep -c . <<<"$branches")
+[ "$nseg" -ge 24 ] && [ "$nrow" -eq 120 ]
 ok $? "... 24 branches (12 phases, 2 modes) of 5 k each: $nseg segments, $nrow rows" "$(head locus.csv)"
-bad=$(tail -n +2 locus.csv | awk -F, '!($5 >= 0.8 - 1e-9 && $5 <= 1.6 + 1e-9 && ($7 == 0 || $7 == 1) && $6 >= 0 && $6 < 360 && $3 > 0)')
+bad=$(awk -F, '!($5 >= 0.8 - 1e-9 && $5 <= 1.6 + 1e-9 && ($7 == 0 || $7 == 1) && $6 >= 0 && $6 < 360 && $3 > 0)' <<<"$branches")
 [ -z "$bad" ]
 ok $? "... every row: k in 0.8 ... 1.6, a phase in [0, 360), torsion 0 or 1, Re omega > 0" "$bad"
 
@@ -92,7 +94,7 @@ for cols in 80 120; do
     [ "$RC" = 0 ] && [ "$w" -eq $((cols - 1)) ] && grep -q 'Im ω/ω_α' <<<"$OUT"
     ok $? "COLUMNS=$cols, terminal auto without a display: the locus is text $((cols - 1)) wide ($w)" "$OUT"
 done
-COLUMNS= run -e "$B; set terminal dumb; plot aero"
+COLUMNS= run -e "$B; set terminal dumb; plot kf 0.2 2 0.2"
 w=$(widest <<<"$OUT")
 [ "$RC" = 0 ] && [ "$w" -eq 79 ]
 ok $? "COLUMNS unset, output not a terminal: 80 columns assumed, the figure 79 wide ($w)" "$OUT"

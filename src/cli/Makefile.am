@@ -36,7 +36,9 @@ libdetunecli_la_SOURCES = \
 	cmd_plot.c \
 	cmd_unset.c \
 	solver.h \
-	solver.c
+	solver.c \
+	locus.h \
+	locus.c
 
 # datadir.c compiles in where `make install` puts help/ and examples/.
 libdetunecli_la_CPPFLAGS = $(AM_CPPFLAGS) $(READLINE_CFLAGS) \

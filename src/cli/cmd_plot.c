@@ -22,6 +22,7 @@
 #include "cli/params.h"
 #include "cli/parse.h"
 #include "cli/session.h"
+#include "cli/locus.h"
 #include "cli/solver.h"
 #include "cli/suggest.h"
 #include "plot/plot.h"
@@ -72,7 +73,8 @@ static dt_plotter *session_plotter(struct dt_session *s)
 }
 
 /* The columns of the terminal text figures are printed on: COLUMNS when
- * set, else the width of the output's tty, else 80. */
+ * set, else the width of the output's tty, else 0 (unknown: the figure's own
+ * width, 79 for an 80-column terminal; plot aero's four panels 120). */
 static int text_columns(const struct dt_session *s)
 {
     const char *c = getenv("COLUMNS");
@@ -84,7 +86,7 @@ static int text_columns(const struct dt_session *s)
     int fd = fileno(s->out);
     if (fd >= 0 && isatty(fd) && ioctl(fd, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0)
         return ws.ws_col;
-    return 80;
+    return 0;
 }
 
 /* The plot layer's settings from the session's parameters (pointing into
@@ -394,49 +396,18 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
         free(k);
         return 1;
     }
-    int np = dt_flutter_nphases(&p), nm = dt_flutter_nmodes(&p);
-    dt_mode *modes = malloc(sizeof *modes * (size_t)nk * (size_t)np * (size_t)nm);
-    dt_plot_locus_point *pt = malloc(sizeof *pt * (size_t)nk * (size_t)np * (size_t)nm);
-    if (!modes || !pt) {
-        free(k); free(modes); free(pt);
-        return dt_error(s, "out of memory");
-    }
     progress_line pl = { s, "locus", -1, 0, 1 };
     dt_flutter_hooks h = { on_interrupt, on_progress, &pl };
-    int done = 0, rc = 0, nudged = -1;
-    while (done < nk) {
-        int more = 0;
-        dt_status st = dt_flutter_locus(&p, nk - done, k + done,
-                                        modes + (size_t)done * (size_t)np * (size_t)nm, &more,
-                                        &h);
-        done += more;
-        if (st == DT_OK)
-            break;
-        if (st == DT_ESINGULAR && nudged != done) {
-            /* a k of the list exactly at a phase's resonance: a millionth
-             * aside, invisible in the figure, the loads exist */
-            nudged = done;
-            k[done] *= 1 + 1e-6;
-            continue;
-        }
-        progress_done(&pl);
-        rc = st == DT_EINTERRUPT ? dt_error(s, "plot locus: interrupted")
-                                 : dt_error(s, "plot locus: the modes at k = %g could not be "
-                                            "computed: %s", k[done], dt_strerror(st));
-        break;
-    }
+    dt_plot_locus_point *pt = NULL;
+    int n = 0, at = 0, rc = 0;
+    dt_status lst = dt_locus_points(&p, nk, k, only, &h, &pt, &n, &at);
     progress_done(&pl);
+    if (lst != DT_OK)
+        rc = lst == DT_EINTERRUPT ? dt_error(s, "plot locus: interrupted")
+           : lst == DT_ENOMEM    ? dt_error(s, "out of memory")
+                                 : dt_error(s, "plot locus: the modes at k = %g could not be "
+                                            "computed: %s", k[at], dt_strerror(lst));
     if (!rc) {
-        int n = 0;
-        for (int i = 0; i < nk; i++)
-            for (int r = 0; r < np; r++)
-                for (int j = 0; j < nm; j++) {
-                    const dt_mode *md = &modes[((size_t)i * np + r) * nm + j];
-                    if (only >= 0 && md->type != only)
-                        continue;
-                    pt[n++] = (dt_plot_locus_point){ k[i], dt_flutter_phase(&p, r) * 180 / M_PI,
-                                                     md->omega, j, md->type == DT_TORSION };
-                }
         char cas[120], st[200], note[500];
         cascade_words(s, cas, sizeof cas);
         structure_words(s, st, sizeof st);
@@ -448,7 +419,7 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
                  s->p.set[DT_SET_E].ratio, k[0], k[nk - 1],
                  only < 0 ? "" : only == DT_BENDING ? ", bending" : ", torsion");
         if (n == 0) {
-            free(k); free(modes); free(pt);
+            free(k); free(pt);
             return dt_error(s, "plot locus: no %s mode at any k of the list",
                             only == DT_BENDING ? "bending" : "torsion");
         }
@@ -461,7 +432,6 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
                      : 1;
     }
     free(k);
-    free(modes);
     free(pt);
     return rc;
 }

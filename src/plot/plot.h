@@ -226,6 +226,9 @@ typedef struct {
     int mode;               /* branch number within its phase: points with the same
                                (phase, mode) are joined in order of increasing k */
     int torsion;            /* 1 torsion mode, 0 bending mode */
+    int brk;                /* 1: an acoustic resonance of the phase lies between
+                               the previous k and this one: the branch breaks
+                               here instead of jumping in a straight line */
 } dt_plot_locus_point;
 
 /* Root locus (seed figs 9-10): Im against Re of omega/omega_alpha, bending and

@@ -15,6 +15,7 @@
 #include <time.h>
 
 #include "cli/commands.h"
+#include "cli/locus.h"
 #include "cli/params.h"
 #include "cli/session.h"
 #include "plot/plot.h"
@@ -205,11 +206,10 @@ static void plot_locus(explorer *x)
     int nbase = (int)ceil((o->khi - o->klo) / o->kstep - 1e-9);
     if (nbase < 1)
         nbase = 1;
-    int nk = nbase + 1, np = L->nphases, nm = L->nmodes;
+    int nk = nbase + 1;
     double *k = malloc((size_t)nk * sizeof *k);
-    dt_mode *modes = malloc((size_t)nk * np * nm * sizeof *modes);
-    dt_plot_locus_point *pt = malloc((size_t)nk * np * nm * sizeof *pt);
-    if (!k || !modes || !pt) {
+    dt_plot_locus_point *pt = NULL;
+    if (!k) {
         say(x, 1, "out of memory for the root locus");
         goto done;
     }
@@ -218,8 +218,9 @@ static void plot_locus(explorer *x)
     say(x, 0, "computing the root locus over k %g to %g (a key cancels)...", o->klo, o->khi);
     paint(x);
     dt_flutter_hooks h = { stop_for_input, NULL, x };
-    int done = 0;
-    dt_status st = dt_flutter_locus(p, nk, k, modes, &done, &h);
+    int n = 0, at = 0;
+    /* the same builder as plot locus (cli/locus.h) */
+    dt_status st = dt_locus_points(p, nk, k, -1, &h, &pt, &n, &at);
     if (st == DT_EINTERRUPT) {
         say(x, 0, "root locus cancelled");
         goto done;
@@ -228,14 +229,6 @@ static void plot_locus(explorer *x)
         say(x, 1, "root locus: %s", dt_strerror(st));
         goto done;
     }
-    int n = 0;
-    for (int i = 0; i < nk; i++)
-        for (int r = 0; r < np; r++)
-            for (int m = 0; m < nm; m++) {
-                const dt_mode *md = &modes[((size_t)i * np + r) * nm + m];
-                pt[n++] = (dt_plot_locus_point){ k[i], L->phase_deg[r], md->omega, m,
-                                                 md->type == DT_TORSION };
-            }
     if (!x->plotter) {
         dt_plotter_options po;
         dt_plotter_options_init(&po);
@@ -279,7 +272,6 @@ static void plot_locus(explorer *x)
     }
 done:
     free(k);
-    free(modes);
     free(pt);
 }
 

@@ -1,0 +1,66 @@
+# figlocus.sh — the root locus a teacher shows: the direction of k on every
+# branch (arrows), the Im omega = 0 crossings marked with their k, branches
+# broken at the acoustic resonances of their phase instead of a straight
+# jump, phase labels of a cluster joined into one.  Checked against the
+# figure's own CSV (data FILE) and the resonance command, not against
+# aerodynamic digits.
+. "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+PROBE=${PNG_PROBE:-$PWD/png_probe}
+cd "$SCRATCH" || exit 1
+GP=${DETUNE_GNUPLOT:-gnuplot}
+command -v "$GP" >/dev/null 2>&1 || skip_all "gnuplot is not installed"
+unset DISPLAY WAYLAND_DISPLAY
+R='cascade B; set detuning 0 ea 0.5 xalpha -0.1 mu 200 ralpha 0.5774 zeta 0.0025 ratio 1.2'
+
+run -e "$R; set terminal dumb; plot locus 0.8 1.6 0.04 data l.csv"
+expect 0 "fig 10's locus as text, with its CSV" 'k increasing' '^$'
+grep -q 'Im ω = 0 at k' <<<"$OUT"
+ok $? "... the legend names the arrows and the Im = 0 marks" "$OUT"
+grep -Eq '[0-9]+,[0-9]+(,[0-9]+)*(,\.\.\.)?°' <<<"$OUT"
+ok $? "... a cluster's phases share one label (\"30,60°\")" "$OUT"
+branches=$(awk '/^series,segment,re,im,k,phase_deg,torsion$/ { on = 1; next } /^$/ { on = 0 } on' l.csv)
+crossings=$(awk '/^series,segment,re,im,k$/ { on = 1; next } /^$/ { on = 0 } on' l.csv)
+[ -n "$branches" ]
+ok $? "the CSV holds the branches" "$(head l.csv)"
+
+# Every sign change of Im omega inside a segment is one marked crossing, at a
+# k between the two points, on Im = 0.
+want=$(awk -F, '{ if (seg == $2 && (im > 0) != ($4 > 0)) { n++; printf "%.9f %.9f\n", k, $5 } seg = $2; im = $4; k = $5 }' <<<"$branches")
+nwant=$(grep -c . <<<"$want")
+ngot=$(grep -c . <<<"$crossings")
+[ "$nwant" -eq "$ngot" ]
+ok $? "one crossing mark per change of sign of Im omega along a branch ($ngot)" "$want" "---" "$crossings"
+bad=$(paste -d' ' <(sort -n <<<"$want") <(awk -F, '{ printf "%.9f\n", $NF }' <<<"$crossings" | sort -n) |
+      awk '$3 == "" { next } { lo = $1 < $2 ? $1 : $2; hi = $1 < $2 ? $2 : $1 } !($3 >= lo - 1e-9 && $3 <= hi + 1e-9) { print }')
+[ -z "$bad" ] && awk -F, '$4 != 0 { bad = 1 } END { exit bad }' <<<"$crossings"
+ok $? "... each at Im = 0 and a k inside its step" "$bad"
+
+# Branches break at the resonances of their phase: per phase, 2 modes times
+# (1 + the resonances inside the list's k range) segments.
+run -e "cascade B; set krange 0.8 1.6 format csv; resonance"
+res=$(tail -n +2 <<<"$OUT")
+bad=""
+for ph in $(cut -d, -f6 <<<"$branches" | sort -un); do
+    nres=$(awk -F, -v p="$ph" '$1 == p && $2 > 0.8 && $2 <= 1.6' <<<"$res" | wc -l)
+    nseg=$(awk -F, -v p="$ph" '$6 == p { print $2 }' <<<"$branches" | sort -u | wc -l)
+    [ "$nseg" -eq $((2 * (1 + nres))) ] || bad+="phase $ph: $nseg segments, $nres resonances; "
+done
+[ -z "$bad" ]
+ok $? "every branch breaks once per resonance of its phase in k 0.8 ... 1.6" "$bad" "$res"
+awk -F, '$1 != "" && $2 > 0.8 && $2 <= 1.6' <<<"$res" | grep -q .
+ok $? "... (the test sees at least one such resonance)" "$res"
+
+# The arrows: the script gnuplot runs has them, one per branch.
+DETUNE_GNUPLOT=/nonexistent run -e "$R; set terminal png; set output 'l.png'; plot locus 0.8 1.6 0.04"
+grep -q 'with vectors head' l.gp
+ok $? "the locus draws arrows (with vectors) towards increasing k" "$(grep -n vectors l.gp)"
+
+if [ -x "$PROBE" ]; then
+    run -e "$R; set terminal pngcairo size 800,700; set output 'f10.png'; plot locus 0.8 1.6 0.04"
+    expect 0 "fig 10's locus to a PNG" '^wrote f10\.png$' '^$'
+    size=$("$PROBE" f10.png)
+    [ "$size" = "800 700" ] && [ "$(stat -c %s f10.png)" -gt 20000 ]
+    ok $? "f10.png is a valid 800 x 700 PNG with content" "$size $(stat -c %s f10.png)"
+fi
+
+finish
