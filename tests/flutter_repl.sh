@@ -37,7 +37,8 @@ grep -q '^ratio,kf,type,phase_deg,resonance,kf_main,type_main,phase_main_deg,kf_
 ok $? "... under the header, with the progress line wiped from it" "$all"
 
 keys 'show k' Enter
-wait_for '^k +1 '
+# (format is still csv: show answers with its CSV row)
+wait_for '^k,1,'
 ok $? "the session goes on after the interrupt" "$(screen)"
 keys 'set format table; set ratio 1.4 xalpha -0.1; flutter' Enter
 wait_for '^k_f,main .* = 1\.18' 60
