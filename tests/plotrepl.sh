@@ -18,6 +18,12 @@ ok $? "tab completes a figure name: plot lo -> plot locus" "$(screen)"
 keys C-u 'set terminal pngc' Tab
 wait_for 'detune> set terminal pngcairo$'
 ok $? "tab completes a terminal word: pngc -> pngcairo" "$(screen)"
+keys C-u 'plot kf de' Tab
+wait_for 'detune> plot kf detuned$'
+ok $? "tab completes plot kf's words: plot kf de -> detuned" "$(screen)"
+keys C-u 'plot kf ' Tab Tab
+wait_for 'alone +data +detuned +main +seed'
+ok $? "plot kf Tab Tab lists alone, data, detuned, main, seed" "$(screen)"
 keys C-u 'set terminal dumb' Enter
 
 # A long figure shows its progress, and Ctrl-C stops it.
