@@ -255,6 +255,20 @@ if command -v gnuplot >/dev/null 2>&1; then
     keys x
     wait_for 'root locus drawn: [0-9]+ modes'
     ok $? "... any key returns to the explorer" "$(screen)"
+    if locale -a 2>/dev/null | grep -qiE '^C\.utf-?8$'; then
+        # the text locus keeps ω, α and ° in a UTF-8 locale (ncursesw)
+        saved_T=$T
+        start utf8 "LC_ALL=C.UTF-8 '$DETUNE' -q --explore"
+        wait_for '^ Up/Dn select'
+        keys p
+        wait_for 'root locus \(gnuplot, text\)' && wait_for 'Im ω/ω_α' && wait_for '[0-9]°'
+        ok $? "in a UTF-8 locale the text locus keeps ω, α and °" "$(screen)"
+        keys x q
+        T=$saved_T
+    else
+        echo "ok $((tap_n + 1)) # SKIP no C.UTF-8 locale: the explorer's UTF-8 text"
+        tap_n=$((tap_n + 1))
+    fi
 else
     echo "# gnuplot is not installed: the plot key is not tested"
 fi

@@ -7,6 +7,7 @@
 #include "tui/explore.h"
 
 #include <curses.h>
+#include <langinfo.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -185,10 +186,15 @@ static void plot_output(void *ctx, const char *text, size_t len)
     if (!t)
         return;
     /* Only printable text and line ends reach the screen (gnuplot's dumb
-     * terminal starts each page with a form feed). */
-    for (size_t i = 0; i < len; i++)
-        if (text[i] == '\n' || (text[i] >= ' ' && text[i] < 127))
+     * terminal starts each page with a form feed); UTF-8 (ω, α, °) when the
+     * locale's character set is UTF-8. */
+    const char *cs = nl_langinfo(CODESET);
+    int utf8 = cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+    for (size_t i = 0; i < len; i++) {
+        unsigned char c = (unsigned char)text[i];
+        if (c == '\n' || (c >= ' ' && c < 127) || (utf8 && c >= 0x80))
             t[x->plot_len++] = text[i];
+    }
     t[x->plot_len] = '\0';
     x->plot_text = t;
 }

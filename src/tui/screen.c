@@ -265,8 +265,14 @@ void dt_screen_page(const char *title, const char *text)
     while (*s && y < LINES - 1) {
         const char *e = strchr(s, '\n');
         size_t n = e ? (size_t)(e - s) : strlen(s);
+        /* at most COLS characters (UTF-8: continuation bytes take no column) */
+        size_t b = 0;
+        for (int cols = 0; b < n; b++) {
+            if (((unsigned char)s[b] & 0xc0) != 0x80 && cols++ == COLS)
+                break;
+        }
         if (COLS > 0)
-            mvaddnstr(y, 0, s, (int)n < COLS ? (int)n : COLS);
+            mvaddnstr(y, 0, s, (int)b);
         y++;
         s += n + (e ? 1 : 0);
     }

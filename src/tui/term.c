@@ -4,6 +4,7 @@
 
 #include <curses.h>
 #include <poll.h>
+#include <locale.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -118,6 +119,10 @@ int dt_term_open(char *err, size_t len)
      * its own only where none is set), and a crash during start-up is covered. */
     install();
     fflush(stdout);
+    /* The character set of the user's locale (only LC_CTYPE: numbers keep
+     * the C locale's decimal point), so that ncursesw draws UTF-8 text
+     * (the locus's ω, α, °) as characters. */
+    setlocale(LC_CTYPE, "");
     term.screen = newterm(NULL, stdout, stdin);
     if (!term.screen) {
         uninstall();
