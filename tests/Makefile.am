@@ -9,6 +9,8 @@ TESTS = \
 	resonance.sh \
 	repl.sh \
 	man.sh \
+	help.sh \
+	friendly.sh \
 	examples.sh \
 	limits.sh \
 	save.sh \
@@ -30,6 +32,8 @@ EXTRA_DIST = \
 	resonance.sh \
 	repl.sh \
 	man.sh \
+	help.sh \
+	friendly.sh \
 	examples.sh \
 	update-readme-demo.sh \
 	limits.sh \

@@ -9,7 +9,8 @@ GROFF_BIN=${DETUNE_GROFF:-$(command -v groff)}
 # them, and their counts are checked below.
 run -e help
 index=$OUT
-commands=$(sed -n '/^Commands/,/^$/p' <<<"$index" | awk 'NR > 1 && NF { print $1 }' | tr -d '[]')
+# (a summary too long for its line goes on below, indented further)
+commands=$(sed -n '/^Commands/,/^$/p' <<<"$index" | awk 'NR > 1 && /^  [^ ]/ { print $1 }' | tr -d '[]')
 params=$(sed -n '/^Parameters/,/^$/p' <<<"$index" | tail -n +2)
 helpfiles=$(ls "$TOP_SRCDIR"/help/*.txt)
 ncommands=$(wc -w <<<"$commands") nparams=$(wc -w <<<"$params") nhelp=$(wc -w <<<"$helpfiles")

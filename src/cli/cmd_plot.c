@@ -3,24 +3,28 @@
  * through the session's solver and flutter problem (cli/solver.h).
  *   plot aero [lift|moment]         tuned l_hh, l_ha, l_ah, l_aa against beta
  *   plot locus [FROM TO STEP]       root locus over a list of k
- *   plot kf [FROM TO STEP] [detuned EPS|alone] [main]
+ *   plot kf [FROM TO STEP] [detuned EPS|alone] [main] [seed FILE]
  *                                   k_f against omega_h/omega_alpha
  *   plot pressure [PHASE] [even|odd]  chordwise pressure jump at the current k
  * The settings (terminal, size, output, title, xlabel, ylabel) are
  * parameters (params.c); help/plot.txt explains all of it to the user.
  * User text reaches gnuplot only as plot.h's quoted strings: nothing typed
  * here is ever passed to gnuplot as a command. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include "cli/commands.h"
 #include "cli/params.h"
 #include "cli/parse.h"
 #include "cli/session.h"
+#include "cli/locus.h"
 #include "cli/solver.h"
+#include "cli/suggest.h"
 #include "plot/plot.h"
 
 /* ---- the session's plotter ---- */
@@ -77,6 +81,23 @@ static dt_plotter *session_plotter(struct dt_session *s)
     return s->plotter;
 }
 
+/* The columns of the terminal text figures are printed on: COLUMNS when
+ * set, else the width of the output's tty, else 0 (unknown: the figure's own
+ * width, 79 for an 80-column terminal; plot aero's four panels 120). */
+static int text_columns(const struct dt_session *s)
+{
+    const char *c = getenv("COLUMNS");
+    char *end;
+    long n = c && *c ? strtol(c, &end, 10) : 0;
+    if (c && *c && *end == '\0' && n > 0 && n <= 10000)
+        return (int)n;
+    struct winsize ws;
+    int fd = fileno(s->out);
+    if (fd >= 0 && isatty(fd) && ioctl(fd, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0)
+        return ws.ws_col;
+    return 0;
+}
+
 /* The plot layer's settings from the session's parameters (pointing into
  * them: valid while s->p is unchanged). */
 static void plot_settings(const struct dt_session *s, dt_plot_settings *ps)
@@ -90,6 +111,8 @@ static void plot_settings(const struct dt_session *s, dt_plot_settings *ps)
     ps->title = p->plot_title;
     ps->xlabel = p->plot_xlabel;
     ps->ylabel = p->plot_ylabel;
+    ps->csv = s->plot_data;
+    ps->text_columns = text_columns(s);
 }
 
 /* Report a figure's status: 0 when drawn, else 1 with the message.  Without
@@ -228,6 +251,17 @@ static int range_args(struct dt_session *s, const char *cmd, char **argv, double
     return 0;
 }
 
+/* " (did you mean 'W'?)" for a word that is none of words, "" when none is
+ * close; in buf. */
+static const char *did_you_mean(const char *word, const char *const *words, char *buf, size_t len)
+{
+    const char *best = dt_suggest_among(word, words);
+    buf[0] = '\0';
+    if (best)
+        snprintf(buf, len, " (did you mean '%s'?)", best);
+    return buf;
+}
+
 /* ---- plot aero ---- */
 
 static int by_value(const void *a, const void *b)
@@ -327,9 +361,11 @@ static int plot_aero(struct dt_session *s, int argc, char **argv)
         else if (strcmp(argv[0], "moment") == 0)
             panels = DT_PLOT_AERO_MOMENT;
         else if (strcmp(argv[0], "all") != 0) {
-            char shown[80];
-            return dt_error(s, "plot aero: '%s' is not lift, moment or all",
-                            dt_printable(argv[0], shown, sizeof shown));
+            static const char *const words[] = { "lift", "moment", "all", NULL };
+            char shown[80], hint[80];
+            return dt_error(s, "plot aero: '%s' is not lift, moment or all%s",
+                            dt_printable(argv[0], shown, sizeof shown),
+                            did_you_mean(argv[0], words, hint, sizeof hint));
         }
     }
     double eps = s->p.cascade.detuning;
@@ -379,49 +415,18 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
         free(k);
         return 1;
     }
-    int np = dt_flutter_nphases(&p), nm = dt_flutter_nmodes(&p);
-    dt_mode *modes = malloc(sizeof *modes * (size_t)nk * (size_t)np * (size_t)nm);
-    dt_plot_locus_point *pt = malloc(sizeof *pt * (size_t)nk * (size_t)np * (size_t)nm);
-    if (!modes || !pt) {
-        free(k); free(modes); free(pt);
-        return dt_error(s, "out of memory");
-    }
     progress_line pl = { s, "locus", -1, 0, 1 };
     dt_flutter_hooks h = { on_interrupt, on_progress, &pl };
-    int done = 0, rc = 0, nudged = -1;
-    while (done < nk) {
-        int more = 0;
-        dt_status st = dt_flutter_locus(&p, nk - done, k + done,
-                                        modes + (size_t)done * (size_t)np * (size_t)nm, &more,
-                                        &h);
-        done += more;
-        if (st == DT_OK)
-            break;
-        if (st == DT_ESINGULAR && nudged != done) {
-            /* a k of the list exactly at a phase's resonance: a millionth
-             * aside, invisible in the figure, the loads exist */
-            nudged = done;
-            k[done] *= 1 + 1e-6;
-            continue;
-        }
-        progress_done(&pl);
-        rc = st == DT_EINTERRUPT ? dt_error(s, "plot locus: interrupted")
-                                 : dt_error(s, "plot locus: the modes at k = %g could not be "
-                                            "computed: %s", k[done], dt_strerror(st));
-        break;
-    }
+    dt_plot_locus_point *pt = NULL;
+    int n = 0, at = 0, rc = 0;
+    dt_status lst = dt_locus_points(&p, nk, k, only, &h, &pt, &n, &at);
     progress_done(&pl);
+    if (lst != DT_OK)
+        rc = lst == DT_EINTERRUPT ? dt_error(s, "plot locus: interrupted")
+           : lst == DT_ENOMEM    ? dt_error(s, "out of memory")
+                                 : dt_error(s, "plot locus: the modes at k = %g could not be "
+                                            "computed: %s", k[at], dt_strerror(lst));
     if (!rc) {
-        int n = 0;
-        for (int i = 0; i < nk; i++)
-            for (int r = 0; r < np; r++)
-                for (int j = 0; j < nm; j++) {
-                    const dt_mode *md = &modes[((size_t)i * np + r) * nm + j];
-                    if (only >= 0 && md->type != only)
-                        continue;
-                    pt[n++] = (dt_plot_locus_point){ k[i], dt_flutter_phase(&p, r) * 180 / M_PI,
-                                                     md->omega, j, md->type == DT_TORSION };
-                }
         char cas[120], st[200], note[500];
         cascade_words(s, cas, sizeof cas);
         structure_words(s, st, sizeof st);
@@ -433,7 +438,7 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
                  s->p.set[DT_SET_E].ratio, k[0], k[nk - 1],
                  only < 0 ? "" : only == DT_BENDING ? ", bending" : ", torsion");
         if (n == 0) {
-            free(k); free(modes); free(pt);
+            free(k); free(pt);
             return dt_error(s, "plot locus: no %s mode at any k of the list",
                             only == DT_BENDING ? "bending" : "torsion");
         }
@@ -446,7 +451,6 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
                      : 1;
     }
     free(k);
-    free(modes);
     free(pt);
     return rc;
 }
@@ -457,6 +461,8 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
 typedef struct {
     double eps;
     double *kf, *kf_sdof;
+    unsigned char *brk, *mark;   /* per ratio: the interval switched, resonance-driven */
+    int tuned;
     char name[2][96];
 } kf_rotor;
 
@@ -526,9 +532,23 @@ static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ra
             snprintf(who, sizeof who, "ε = %g", eps);
         snprintf(out->name[0], sizeof out->name[0], "%s, coupled", who);
         snprintf(out->name[1], sizeof out->name[1], "%s, SDOF torsion", who);
+        out->tuned = eps == 0.0 && !structural;
         for (int i = 0; i < n; i++) {
-            out->kf[i] = use_main ? rows[i].coupled.main.kf : rows[i].coupled.strict.kf;
+            const dt_flutter_boundary *b = use_main ? &rows[i].coupled.main
+                                                    : &rows[i].coupled.strict;
+            out->kf[i] = b->kf;
             out->kf_sdof[i] = use_main ? rows[i].sdof.main.kf : rows[i].sdof.strict.kf;
+            out->mark[i] = !isnan(b->kf) && b->n > 0 && b->iv[0].resonance;
+            /* the critical interval switched: another phase or mode type
+             * sets k_f than at the ratio before */
+            out->brk[i] = 0;
+            if (i > 0 && !isnan(b->kf)) {
+                const dt_flutter_boundary *p0 = use_main ? &rows[i - 1].coupled.main
+                                                         : &rows[i - 1].coupled.strict;
+                out->brk[i] = !isnan(p0->kf) && p0->n > 0 && b->n > 0 &&
+                              (p0->iv[0].phase_index != b->iv[0].phase_index ||
+                               p0->iv[0].type != b->iv[0].type);
+            }
         }
         progress_done(pl);
         kf_gaps(s, out->name[0], ratio, rows, n, use_main, 0);
@@ -537,6 +557,55 @@ static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ra
     free(rows);
     s->p.cascade.detuning = saved;
     return rc;
+}
+
+/* The published points of a seed FILE (CSV x_alpha,eps,ratio,kf,mode as
+ * examples/seed_table1.csv; a bare name not here is looked up among the
+ * examples) whose x_alpha and eps are the given ones, into ratio[] and kf[]
+ * (room for cap).  Returns the count, or -1 after reporting. */
+static int read_seed(struct dt_session *s, const char *path, double xalpha, double eps,
+                     double *ratio, double *kf, int cap)
+{
+    char example[DT_PATH_MAX + 300];
+    if (!strchr(path, '/') && access(path, F_OK) != 0) {
+        snprintf(example, sizeof example, "%s/examples/%s", s->datadir, path);
+        if (access(example, F_OK) == 0)
+            path = example;
+    }
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return dt_error(s, "plot kf: seed: cannot open '%s': %s", path, strerror(errno)), -1;
+    char line[512];
+    int n = 0, header = 0;
+    long lineno = 0;
+    while (fgets(line, sizeof line, f)) {
+        lineno++;
+        line[strcspn(line, "\r\n")] = '\0';
+        if (line[0] == '#' || line[0] == '\0')
+            continue;
+        if (!header) {
+            header = 1;
+            if (strncmp(line, "x_alpha,eps,ratio,kf", 20) != 0) {
+                fclose(f);
+                return dt_error(s, "plot kf: seed: %s:%ld: the header must begin "
+                                "x_alpha,eps,ratio,kf (as examples/seed_table1.csv)", path,
+                                lineno), -1;
+            }
+            continue;
+        }
+        double xa, e, r, k;
+        if (sscanf(line, "%lf,%lf,%lf,%lf", &xa, &e, &r, &k) != 4) {
+            fclose(f);
+            return dt_error(s, "plot kf: seed: %s:%ld: not x_alpha,eps,ratio,kf numbers", path,
+                            lineno), -1;
+        }
+        if (fabs(xa - xalpha) < 1e-9 && fabs(e - eps) < 1e-9 && n < cap) {
+            ratio[n] = r;
+            kf[n++] = k;
+        }
+    }
+    fclose(f);
+    return n;
 }
 
 static int plot_kf(struct dt_session *s, int argc, char **argv)
@@ -550,6 +619,7 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
     }
     double other = NAN;   /* the comparison rotor's detuning, NAN: none */
     int alone = 0, use_main = 0;
+    const char *seed = NULL;
     double eps = s->p.cascade.detuning;
     for (; i < argc; i++) {
         char shown[80];
@@ -575,10 +645,15 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
             alone = 1;
         } else if (strcmp(argv[i], "main") == 0) {
             use_main = 1;
+        } else if (strcmp(argv[i], "seed") == 0 && i + 1 < argc) {
+            seed = argv[++i];
         } else {
+            static const char *const words[] = { "detuned", "alone", "main", "seed", NULL };
+            char hint[80];
             free(ratio);
-            return dt_error(s, "plot kf: unexpected '%s'; usage: plot kf [FROM TO STEP] "
-                            "[detuned EPS|alone] [main]", dt_printable(argv[i], shown, sizeof shown));
+            return dt_error(s, "plot kf: unexpected '%s'%s; usage: plot kf [FROM TO STEP] "
+                            "[detuned EPS|alone] [main] [seed FILE]", dt_printable(argv[i], shown, sizeof shown),
+                            did_you_mean(argv[i], words, hint, sizeof hint));
         }
     }
     if (alone && !isnan(other)) {
@@ -598,27 +673,65 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
         other = 0.0;
     int nrot = isnan(other) || other == eps ? 1 : 2;
     kf_rotor rot[2];
-    double *buf = malloc(sizeof *buf * (size_t)n * 4);
-    if (!buf) {
+    enum { SEED_MAX = 200 };
+    double *buf = malloc(sizeof *buf * ((size_t)n * 4 + 4 * SEED_MAX));
+    unsigned char *flags = malloc((size_t)n * 4);
+    if (!buf || !flags) {
+        free(buf);
+        free(flags);
         free(ratio);
         return dt_error(s, "out of memory");
     }
+    double *seed_r[2] = { buf + (size_t)n * 4, buf + (size_t)n * 4 + SEED_MAX };
+    double *seed_k[2] = { seed_r[1] + SEED_MAX, seed_r[1] + 2 * SEED_MAX };
+    int nseed[2] = { 0, 0 };
     progress_line pl = { s, "kf", -1, 0, 1 };
     int rc = 0;
     for (int j = 0; j < nrot && !rc; j++) {
         rot[j].eps = j == 0 ? eps : other;
         rot[j].kf = buf + (size_t)n * 2 * j;
         rot[j].kf_sdof = rot[j].kf + n;
+        rot[j].brk = flags + (size_t)n * 2 * j;
+        rot[j].mark = rot[j].brk + n;
+        if (seed && (nseed[j] = read_seed(s, seed, s->p.set[DT_SET_E].xalpha, rot[j].eps,
+                                          seed_r[j], seed_k[j], SEED_MAX)) < 0) {
+            rc = 1;
+            break;
+        }
         pl.base = (double)j / nrot;
         pl.span = 1.0 / nrot;
         rc = sweep_rotor(s, rot[j].eps, n, ratio, use_main, &rot[j], &pl);
     }
     if (!rc) {
-        dt_plot_kf_series sr[4];
+        dt_plot_kf_series sr[6];
+        char seed_name[2][120];
         int ns = 0;
-        for (int j = 0; j < nrot; j++) {
-            sr[ns++] = (dt_plot_kf_series){ rot[j].name[0], n, ratio, rot[j].kf, 0, j + 1 };
-            sr[ns++] = (dt_plot_kf_series){ rot[j].name[1], n, ratio, rot[j].kf_sdof, 1, j + 1 };
+        /* the tuned rotor last, on top of the detuned one */
+        int order[2] = { 0, 1 };
+        if (nrot == 2 && rot[0].tuned) {
+            order[0] = 1;
+            order[1] = 0;
+        }
+        for (int o = 0; o < nrot; o++) {
+            int j = order[o];
+            sr[ns++] = (dt_plot_kf_series){ rot[j].name[1], n, ratio, rot[j].kf_sdof, 1, j + 1,
+                                            NULL, NULL, 0 };
+            sr[ns++] = (dt_plot_kf_series){ rot[j].name[0], n, ratio, rot[j].kf, 0, j + 1,
+                                            rot[j].brk, rot[j].mark, 0 };
+        }
+        for (int j = 0; j < nrot && seed; j++) {
+            if (nseed[j] == 0) {
+                dt_warn(s, "plot kf: seed %s: no row with x_alpha = %g and eps = %g", seed,
+                        s->p.set[DT_SET_E].xalpha, rot[j].eps);
+                continue;
+            }
+            snprintf(seed_name[j], sizeof seed_name[j], "published, %s", rot[j].tuned ? "tuned"
+                     : rot[j].name[0]);
+            char *comma = rot[j].tuned ? NULL : strstr(seed_name[j], ", coupled");
+            if (comma)
+                *comma = '\0';
+            sr[ns++] = (dt_plot_kf_series){ seed_name[j], nseed[j], seed_r[j], seed_k[j], 0, j + 1,
+                                            NULL, NULL, 1 };
         }
         char cas[120], st[200], note[500];
         cascade_words(s, cas, sizeof cas);
@@ -634,6 +747,7 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
                      : 1;
     }
     free(buf);
+    free(flags);
     free(ratio);
     return rc;
 }
@@ -657,8 +771,11 @@ static int plot_pressure(struct dt_session *s, int argc, char **argv)
             number_arg(s, "pressure", "PHASE", argv[i], &phase_deg);
             have_phase = 1;
         } else {
-            return dt_error(s, "plot pressure: unexpected '%s'; usage: plot pressure [PHASE] "
-                            "[even|odd]", dt_printable(argv[i], shown, sizeof shown));
+            static const char *const words[] = { "even", "odd", NULL };
+            char hint[80];
+            return dt_error(s, "plot pressure: unexpected '%s'%s; usage: plot pressure [PHASE] "
+                            "[even|odd]", dt_printable(argv[i], shown, sizeof shown),
+                            did_you_mean(argv[i], words, hint, sizeof hint));
         }
     }
     double k = s->p.k;
@@ -745,10 +862,29 @@ int cmd_plot(struct dt_session *s, int argc, char **argv)
             hits++;
         }
     if (hits != 1) {
-        char shown[80];
-        return dt_error(s, "plot: unknown figure '%s'; %s",
-                        dt_printable(argv[1], shown, sizeof shown), usage);
+        static const char *const words[] = { "aero", "locus", "kf", "pressure", NULL };
+        char shown[80], hint[80];
+        return dt_error(s, "plot: unknown figure '%s'%s; %s",
+                        dt_printable(argv[1], shown, sizeof shown),
+                        did_you_mean(argv[1], words, hint, sizeof hint), usage);
     }
+    /* data FILE, anywhere after the figure: the figure's numbers as CSV
+     * too (plot.h); the other words go to the figure. */
+    int nargs = 0;
+    const char *data = NULL;
+    for (int i = 2; i < argc; i++) {
+        if (strcmp(argv[i], "data") == 0) {
+            if (i + 1 >= argc || !argv[i + 1][0])
+                return dt_error(s, "plot %s: data needs a FILE (the CSV file to write)",
+                                figures[hit].name);
+            if (data)
+                return dt_error(s, "plot %s: data given twice", figures[hit].name);
+            data = argv[++i];
+            continue;
+        }
+        argv[2 + nargs++] = argv[i];
+    }
+    argc = 2 + nargs;
     /* Settings this gnuplot cannot draw with (a window without a display,
      * a missing terminal) fail now, not after a long computation. */
     dt_plotter *pl = session_plotter(s);
@@ -760,5 +896,8 @@ int cmd_plot(struct dt_session *s, int argc, char **argv)
     dt_plot_status st = dt_plot_prepare(pl, &ps, err, sizeof err);
     if (st != DT_PLOT_OK)
         return plot_result(s, figures[hit].name, st, err);
-    return figures[hit].draw(s, argc - 2, argv + 2);
+    s->plot_data = data;
+    int rc = figures[hit].draw(s, argc - 2, argv + 2);
+    s->plot_data = NULL;
+    return rc;
 }

@@ -86,6 +86,17 @@ typedef struct {
     /* Base name (no extension) of the data-file writer's FILE.dat/FILE.gp.
      * NULL or "": the output name without its extension, else detune-FIGURE. */
     const char *datafile;
+    /* A CSV file to write the figure's numbers to, as they are sent to
+     * gnuplot (NULL or "": none).  One table per kind of data, each with
+     * its header series,segment,COLUMNS...: series names the curve (its
+     * legend) or the set of points, segment counts the pieces of a curve
+     * that breaks (1, 2, ...); tables of other columns follow after a blank
+     * line.  Written before drawing, also when gnuplot cannot run. */
+    const char *csv;
+    /* The width in columns of the text terminal a dumb figure is printed
+     * on (COLUMNS, the tty); 0: not known.  A dumb figure of default size
+     * is one column narrower than this (79 for 80 columns, 80 when 0). */
+    int text_columns;
 } dt_plot_settings;
 
 /* Fill s with the defaults (terminal AUTO, no output, default size and labels).
@@ -226,6 +237,9 @@ typedef struct {
     int mode;               /* branch number within its phase: points with the same
                                (phase, mode) are joined in order of increasing k */
     int torsion;            /* 1 torsion mode, 0 bending mode */
+    int brk;                /* 1: an acoustic resonance of the phase lies between
+                               the previous k and this one: the branch breaks
+                               here instead of jumping in a straight line */
 } dt_plot_locus_point;
 
 /* Root locus (seed figs 9-10): Im against Re of omega/omega_alpha, bending and
@@ -245,10 +259,17 @@ typedef struct {
     const double *kf;       /* k_f; NaN where none exists (the curve breaks there) */
     int dashed;             /* 0 solid (e.g. coupled), 1 dashed (e.g. SDOF) */
     int color;              /* 1..8 a fixed palette entry; 0 the series' own index */
+    const unsigned char *brk;   /* n flags or NULL: nonzero breaks the curve before
+                                   point j (the critical interval switched there:
+                                   a jump, not a steep line) */
+    const unsigned char *mark;  /* n flags or NULL: point j is resonance-driven,
+                                   drawn circled (one legend entry for all) */
+    int points;             /* 1: symbols only, no line (published values) */
 } dt_plot_kf_series;
 
 /* k_f against omega_h/omega_alpha (seed figs 7, 11-15): several named series
- * overlaid, NaN points skipped. */
+ * overlaid, NaN points skipped.  The y range is padded so that it spans at
+ * least a quarter of the largest k_f: small differences look small. */
 dt_plot_status dt_plot_kf(dt_plotter *p, const dt_plot_settings *s,
                           const dt_plot_kf_series *series, int nseries,
                           const char *note, char *err, size_t errlen);

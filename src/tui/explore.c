@@ -7,6 +7,7 @@
 #include "tui/explore.h"
 
 #include <curses.h>
+#include <langinfo.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -15,6 +16,7 @@
 #include <time.h>
 
 #include "cli/commands.h"
+#include "cli/locus.h"
 #include "cli/params.h"
 #include "cli/session.h"
 #include "plot/plot.h"
@@ -184,10 +186,15 @@ static void plot_output(void *ctx, const char *text, size_t len)
     if (!t)
         return;
     /* Only printable text and line ends reach the screen (gnuplot's dumb
-     * terminal starts each page with a form feed). */
-    for (size_t i = 0; i < len; i++)
-        if (text[i] == '\n' || (text[i] >= ' ' && text[i] < 127))
+     * terminal starts each page with a form feed); UTF-8 (ω, α, °) when the
+     * locale's character set is UTF-8. */
+    const char *cs = nl_langinfo(CODESET);
+    int utf8 = cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+    for (size_t i = 0; i < len; i++) {
+        unsigned char c = (unsigned char)text[i];
+        if (c == '\n' || (c >= ' ' && c < 127) || (utf8 && c >= 0x80))
             t[x->plot_len++] = text[i];
+    }
     t[x->plot_len] = '\0';
     x->plot_text = t;
 }
@@ -202,11 +209,10 @@ static void plot_locus(explorer *x)
     const dt_flutter_problem *p = &L->problem[DT_LIVE_COUPLED];
     /* The k_f search's own base grid, so the loads are mostly in the cache. */
     const dt_flutter_opts *o = &L->opts;
-    int nk = dt_flutter_base_grid(o, NULL, 0), np = L->nphases, nm = L->nmodes;
+    int nk = dt_flutter_base_grid(o, NULL, 0);
     double *k = malloc((size_t)nk * sizeof *k);
-    dt_mode *modes = malloc((size_t)nk * np * nm * sizeof *modes);
-    dt_plot_locus_point *pt = malloc((size_t)nk * np * nm * sizeof *pt);
-    if (!k || !modes || !pt) {
+    dt_plot_locus_point *pt = NULL;
+    if (!k) {
         say(x, 1, "out of memory for the root locus");
         goto done;
     }
@@ -214,8 +220,9 @@ static void plot_locus(explorer *x)
     say(x, 0, "computing the root locus over k %g to %g (a key cancels)...", o->klo, o->khi);
     paint(x);
     dt_flutter_hooks h = { stop_for_input, NULL, x };
-    int done = 0;
-    dt_status st = dt_flutter_locus(p, nk, k, modes, &done, &h);
+    int n = 0, at = 0;
+    /* the same builder as plot locus (cli/locus.h) */
+    dt_status st = dt_locus_points(p, nk, k, -1, &h, &pt, &n, &at);
     if (st == DT_EINTERRUPT) {
         say(x, 0, "root locus cancelled");
         goto done;
@@ -224,14 +231,6 @@ static void plot_locus(explorer *x)
         say(x, 1, "root locus: %s", dt_strerror(st));
         goto done;
     }
-    int n = 0;
-    for (int i = 0; i < nk; i++)
-        for (int r = 0; r < np; r++)
-            for (int m = 0; m < nm; m++) {
-                const dt_mode *md = &modes[((size_t)i * np + r) * nm + m];
-                pt[n++] = (dt_plot_locus_point){ k[i], L->phase_deg[r], md->omega, m,
-                                                 md->type == DT_TORSION };
-            }
     if (!x->plotter) {
         dt_plotter_options po;
         dt_plotter_options_init(&po);
@@ -275,7 +274,6 @@ static void plot_locus(explorer *x)
     }
 done:
     free(k);
-    free(modes);
     free(pt);
 }
 
