@@ -4,7 +4,7 @@
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tmux.sh"
 command -v gnuplot >/dev/null || skip_all gnuplot "gnuplot is not installed"
-plan 8    # fixed: a test that drops out fails the plan
+plan 10    # fixed: a test that drops out fails the plan
 
 T=plot
 tm new-session -d -s "$T" -x 120 -y 50 \

@@ -440,7 +440,7 @@ static void test_suggestions(void)
 
 int main(void)
 {
-    tap_plan(115);    /* every test below, fixed: one that drops out fails the plan */
+    tap_plan(125);    /* every test below, fixed: one that drops out fails the plan */
     start();
     test_command_table();
     test_param_table();
