@@ -71,8 +71,8 @@ ok $? "modes, structurally detuned (odd mu): the alternate-blade phases too" "$(
 run -e "cascade B; set k 0.6 xalpha 0.1 ratio 0.1; modes"
 grep -Eq '^ +120 .* torsion +GROWS' <<<"$OUT" && grep -Eq '^GROWS: [0-9]+ of the 24 modes grow' <<<"$OUT"
 ok $? "modes table: the growing torsion mode at beta = 120 is marked GROWS" "$(result)"
-run -e "cascade B; set k 1 xalpha 0.1 ratio 0.1; modes"
-! grep -q ' GROWS' <<<"$OUT" && grep -q '^No mode grows at k = 1' <<<"$OUT"
+run -e "cascade B; set k 1.3 xalpha 0.1 ratio 0.1; modes"
+! grep -q ' GROWS' <<<"$OUT" && grep -q '^No mode grows at k = 1.3' <<<"$OUT"
 ok $? "modes table: no mark where nothing grows, and it says so" "$(result)"
 run -e "modes bending"
 expect 1 "modes refuses a stray word" '^$' 'usage: modes \[coupled\|sdof\]'
@@ -84,18 +84,19 @@ expect 0 "flutter runs quietly when k_f exists" '' '^$'
 csv_shape 6 "$FH"
 ok $? "flutter: one CSV table, header $FH" "$(result)"
 kf=$(column 1 | head -n 1)
-# Regression pin, not physics: k_f = 1.1825 is this program's own output
-# (2026-12); +-0.002 is a tenth of the resonance band (resband 0.02), so a
-# change of the boundary's kind or phase shows while small changes of the
-# aerodynamics do not.  Regenerate it when the aerodynamics change with:
-#   detune -e "$B; set xalpha -0.1 ratio 1.4; flutter"   (first row, kf)
-num_close "$kf" 1.1825 0.002 && [ "$(column 6 | head -n 1)" = 1 ] &&
-    [ "$(column 3 | head -n 1)" = bending ] && [ "$(column 4 | head -n 1)" = 330 ]
-ok $? "flutter: x_alpha -0.1, ratio 1.4: k_f = $kf, bending at 330, resonance-driven" "$(result)"
+# physics.md §3 (the design note's own statement of the exact tuned theory):
+# "with x_alpha = -0.1, omega_h/omega_alpha = 1.4 the main boundary is near
+# k = 1.09 while beta = 180 deg is unstable again for k ~ 1.20-1.215": the
+# strict k_f is that window's top edge (1.20-1.22 allows its rounding),
+# bending at 180, resonance-driven; the next interval's top is the main one.
+awk -v k="$kf" 'BEGIN { exit !(k >= 1.20 && k <= 1.22) }' && [ "$(column 6 | head -n 1)" = 1 ] &&
+    [ "$(column 3 | head -n 1)" = bending ] && [ "$(column 4 | head -n 1)" = 180 ] &&
+    awk -v k="$(column 1 | sed -n 2p)" 'BEGIN { exit !(k >= 1.08 && k <= 1.10) }'
+ok $? "flutter: x_alpha -0.1, ratio 1.4: k_f = $kf, bending at 180, resonance-driven; the main boundary near 1.09 (physics.md §3)" "$(result)"
 digits_ok 1 5
 ok $? "flutter: kf and omega_re with at least 10 significant digits" "$(result)"
 
-run -e "$B; set xalpha 0.1 ratio 0.6; flutter"
+run -e "$B; set xalpha -0.1 ratio 1.4; flutter"
 [ "$(rows)" -ge 2 ] && csv_shape 6 "$FH" &&
     tail -n +2 <<<"$OUT" | awk -F, 'NR > 1 && !($1 < prev) { bad = 1 }
         $2 != "nan" && !($2 < $1) { bad = 1 } { prev = ($2 == "nan" ? -1 : $2) } END { exit bad }'
@@ -118,15 +119,16 @@ run -e "$B; set xalpha 0 krange 1.5 2; flutter sdof"
 expect 0 "flutter sdof, stable in krange: status 0" '' 'warning: flutter sdof: no k_f in krange \[1\.5, 2\]: the rotor is stable everywhere'
 csv_shape 6 "$FH" && [ "$(rows)" -eq 1 ] && [ "$(tail -n 1 <<<"$OUT")" = 'nan,nan,nan,nan,nan,nan' ]
 ok $? "... one row of nan fields" "$(result)"
-run -e "$B; set xalpha -0.1 ratio 1.0; flutter"
-expect 0 "flutter, unstable to the top of krange: status 0" '' 'warning: flutter: no k_f in krange \[0\.5, 2\]: the rotor is unstable up to the top of krange'
+# krange ends inside the beta = 180 window (1.20-1.216) of this rotor
+run -e "$B; set xalpha -0.1 ratio 1.4 krange 1 1.21; flutter"
+expect 0 "flutter, unstable to the top of krange: status 0" '' 'warning: flutter: no k_f in krange \[1, 1\.21\]: the rotor is unstable up to the top of krange'
 csv_shape 6 "$FH" && [ "$(column 1 | head -n 1)" = nan ] && [ "$(column 2 | head -n 1)" != nan ]
 ok $? "... the first row's kf is nan (its lower edge is known)" "$(result)"
 
 run -e "cascade B; set xalpha -0.1 ratio 1.4; flutter"
-grep -Eq '^ +1\.18[0-9]* .*RESONANCE-DRIVEN' <<<"$OUT" &&
-    grep -q '^k_f (strict: the exact theory.s boundary) = 1\.18' <<<"$OUT" &&
-    grep -q '^k_f,main (damping smoothed across resonance bands of +-0\.02) = 1\.18' <<<"$OUT"
+grep -Eq '^ +1\.2[01][0-9]* .*RESONANCE-DRIVEN' <<<"$OUT" &&
+    grep -q '^k_f (strict: the exact theory.s boundary) = 1\.2[01]' <<<"$OUT" &&
+    grep -q '^k_f,main (damping smoothed across resonance bands of +-0\.02) = 1\.09' <<<"$OUT"
 ok $? "flutter table: the resonance-driven interval is marked, k_f and k_f,main stated" "$(result)"
 run -e "cascade B; set xalpha 0 krange 1.5 2; flutter sdof"
 grep -q 'stable in krange' <<<"$OUT" && grep -q '^k_f (strict.*none in krange, stable everywhere' <<<"$OUT"
@@ -136,7 +138,9 @@ expect 1 "flutter refuses a stray word" '^$' 'usage: flutter \[coupled\|sdof\]'
 
 # ---- sweep
 SH='ratio,kf,type,phase_deg,resonance,kf_main,type_main,phase_main_deg,kf_sdof,phase_sdof_deg'
-run -e "$B; set xalpha 0.1; sweep ratio 0.1 0.3 0.1"
+# krange below the SDOF model's beta = 180 window at 1.20, so that its
+# strict k_f (flutter sdof's first row) is its main one (sweep's kf_sdof)
+run -e "$B; set xalpha 0.1 krange 0.5 1.17; sweep ratio 0.1 0.3 0.1"
 expect 0 "sweep runs quietly when every k_f exists" '' '^$'
 csv_shape 10 "$SH" && [ "$(column 1 | tr '\n' ' ')" = "0.1 0.2 0.3 " ]
 ok $? "sweep: one CSV table, header $SH, ratios 0.1 0.2 0.3" "$(result)"
@@ -144,10 +148,10 @@ digits_ok 2 6 9
 ok $? "sweep: kf, kf_main, kf_sdof with at least 10 significant digits" "$(result)"
 sweep_kf=$(tail -n +2 <<<"$OUT" | sed -n 2p | cut -d, -f2)
 sweep_sdof=$(tail -n +2 <<<"$OUT" | sed -n 2p | cut -d, -f9)
-run -e "$B; set xalpha 0.1 ratio 0.2; flutter"
+run -e "$B; set xalpha 0.1 ratio 0.2 krange 0.5 1.17; flutter"
 num_close "$(column 1 | head -n 1)" "$sweep_kf" 1e-9
 ok $? "sweep's kf at ratio 0.2 is flutter's ($sweep_kf)" "$(result)"
-run -e "$B; set xalpha 0.1; flutter sdof"
+run -e "$B; set xalpha 0.1 krange 0.5 1.17; flutter sdof"
 num_close "$(column 1 | head -n 1)" "$sweep_sdof" 1e-9
 ok $? "sweep's kf_sdof is flutter sdof's ($sweep_sdof; no resonance window here)" "$(result)"
 
@@ -155,8 +159,8 @@ run -e "$B; set xalpha 0.1 detuning 0.1; sweep ratio 0.1 1.4 0.1"
 expect 0 "a sweep of more than a second shows no progress when stderr is not a terminal" '' '^$'
 [ "$(rows)" -eq 14 ] && [ "$(column 1 | tail -n 1)" = 1.4 ]
 ok $? "sweep ratio 0.1 1.4 0.1: 14 rows, the last one 1.4 exactly" "$(result)"
-run -e "$B; set xalpha -0.1; sweep ratio 0.9 1 0.1"
-expect 0 "sweep without k_f: status 0" '' 'warning: sweep: no k_f in krange \[0\.5, 2\] at ratio 0\.9, 1: unstable up to the top'
+run -e "$B; set xalpha -0.1 krange 0.5 1; sweep ratio 1.3 1.4 0.1"
+expect 0 "sweep without k_f: status 0" '' 'warning: sweep: no k_f in krange \[0\.5, 1\] at ratio 1\.3, 1\.4: unstable up to the top'
 csv_shape 10 "$SH" && [ "$(column 2 | sort -u)" = nan ]
 ok $? "... kf prints nan" "$(result)"
 

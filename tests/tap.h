@@ -133,6 +133,23 @@ static int tap_cclose(double complex got, double complex want, double rtol, doub
     return ok(pass, "%s", what);
 }
 
+/* An expected failure: "not ok N - ... # TODO reason" (XFAIL), or, when
+ * it passes, "ok N - ... # TODO reason" (XPASS, which fails make check: the
+ * day it holds shows, and the entry is removed).  Not counted as a failure. */
+static int tap_todo(int pass, const char *reason, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4), unused));
+static int tap_todo(int pass, const char *reason, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    printf("%sok %d - ", pass ? "" : "not ", ++tap_count);
+    vprintf(fmt, ap);
+    printf(" # TODO %s\n", reason);
+    va_end(ap);
+    fflush(stdout);
+    return pass;
+}
+
 static int done_testing(void) __attribute__((unused));
 static int done_testing(void)
 {

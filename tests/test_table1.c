@@ -2,30 +2,21 @@
  * cascade solver: all 40 coupled entries (and the SDOF boundaries) at the
  * default aerodynamic resolution and at a refined one, so that the numbers
  * we print are shown to be converged (a resolution study), and every entry
- * beside the seed's finite-cascade value as TAP diagnostics.
+ * asserted as the seed gives it.
  *
  * What is asserted:
  *  - every search succeeds at both resolutions;
  *  - k_f (strict) and k_f,main agree between the resolutions to 1e-3 (or
  *    are both absent for the same reason), and so does the SDOF boundary;
- *  - the flutter mode (main boundary) equals the seed's at the 21 entries
- *    listed in mode_agrees[] — the agreement the comparison supports.  Of
- *    the 28 entries where the seed names a mode, 7 disagree (x_alpha +0.1,
- *    ratio 0.6 and 0.7 (eps 0) and 0.6 (eps 0.1): we find bending at
- *    beta/Phi = 330/300 against the seed's torsion; x_alpha -0.1, ratio 1.6
- *    and 1.8, both eps: our main boundary is bending where the strict one is
- *    a torsion resonance window); they are printed.
- * krange is [0.5, 2.5] as in examples/table1.dt: at x_alpha -0.1, ratio
- * 0.8-1.1 our k_f lies between 2.0 and 2.2 (an instability of beta = 300 /
- * Phi = 240 above k = 1.69), beyond the default krange [0.5, 2].
- * What is not asserted: the seed's +-0.015 agreement.  Our converged exact
- * model differs from the seed's numbers by far more than that at every
- * entry (up to 0.5 at x_alpha = +0.1, ratio <= 0.4, where our torsion
- * boundary is near k = 0.6 against the seed's 1.1, and 0.75-0.87 at
- * x_alpha = -0.1, ratio 0.8-1.1, where ours is the top of an instability
- * reaching k = 2.0-2.2); the differences are printed, never fitted.  The exact solver is verified
- * independently (tests/moc.sh, tests/test_aero), so the differences are the
- * model's (exact infinite cascade vs the seed's finite stack) or the seed's.
+ *  - at every entry, k_f,main within 0.015 of the seed's k_f (the agreement
+ *    physics.md §4.5 expects of an exact model), and at the 28 entries where
+ *    the seed names the flutter mode, that mode on the main boundary.
+ * Where the exact model does not reproduce the seed, the assertion is a
+ * TODO (an expected failure) with its reason, fixed in the lists below —
+ * measured 2026-12-17 with the corrected aerodynamics (issue 9), 24 of 40
+ * entries within 0.015 and 25 of 28 modes agree; a TODO that starts to hold
+ * shows as XPASS and fails make check.  help seed explains the differences.
+ * krange is [0.5, 2.5] as in examples/table1.dt.
  *
  * The seed's values are read from examples/seed_table1.csv (SEED_CSV). */
 #include <math.h>
@@ -74,25 +65,50 @@ static int read_seed(const char *path, seed_row *rows, int max)
     return n;
 }
 
-/* Entries (x_alpha, eps, ratio) whose flutter mode is the seed's. */
-static const double mode_agrees[][3] = {
-    { 0.1, 0.0, 0.1 }, { 0.1, 0.0, 0.4 }, { 0.1, 0.0, 0.9 }, { 0.1, 0.0, 1.4 },
-    { 0.1, 0.1, 0.1 }, { 0.1, 0.1, 0.4 }, { 0.1, 0.1, 0.8 }, { 0.1, 0.1, 0.9 },
-    { 0.1, 0.1, 1.4 },
-    { -0.1, 0.0, 0.1 }, { -0.1, 0.0, 0.4 }, { -0.1, 0.0, 0.6 }, { -0.1, 0.0, 0.8 },
-    { -0.1, 0.0, 1.2 }, { -0.1, 0.0, 1.4 },
-    { -0.1, 0.1, 0.1 }, { -0.1, 0.1, 0.4 }, { -0.1, 0.1, 0.6 }, { -0.1, 0.1, 0.8 },
-    { -0.1, 0.1, 1.2 }, { -0.1, 0.1, 1.4 },
+/* The entries where the exact model does not give the seed's number or mode,
+ * with the reason the program's own output shows (examples/table1.dt). */
+typedef struct { double xalpha, eps, ratio; const char *why; } known_diff;
+
+#define COUPLING "the bending-torsion coupling zone: near omega_h/omega_alpha = 1 " \
+                 "the critical mode changes and the boundary moves fastest with the loads"
+static const known_diff kf_differs[] = {
+    { 0.1, 0.0, 0.7, "+0.021: " COUPLING },
+    { 0.1, 0.0, 0.8, "-0.028, torsion 1.052 where the seed has 1.080 between its torsion "
+                     "(0.7) and bending (0.9) boundaries: " COUPLING },
+    { 0.1, 0.0, 1.1, "+0.023: " COUPLING },
+    { 0.1, 0.1, 0.8, "-0.182: the seed's bending boundary 1.23 ends between ratio 0.8 and 0.9 "
+                     "in the exact theory; the torsion boundary 1.048 is next" },
+    { 0.1, 0.1, 0.9, "-0.033, bending as the seed's: " COUPLING },
+    { 0.1, 0.1, 1.1, "+0.0151, at the band's edge: " COUPLING },
+    { 0.1, 0.1, 1.2, "+0.018: " COUPLING },
+    { -0.1, 0.0, 1.0, "-0.036, bending: " COUPLING },
+    { -0.1, 0.0, 1.1, "-0.038, bending: " COUPLING },
+    { -0.1, 0.0, 1.2, "+0.026, bending as the seed's: " COUPLING },
+    { -0.1, 0.0, 1.4, "-0.029: the seed's bending boundary is, in the exact theory, the "
+                      "beta = 180 resonance window 1.20-1.216 (strict k_f); below it torsion 1.091" },
+    { -0.1, 0.1, 0.8, "-0.017: " COUPLING },
+    { -0.1, 0.1, 1.0, "-0.053, bending: " COUPLING },
+    { -0.1, 0.1, 1.1, "-0.019, bending: " COUPLING },
+    { -0.1, 0.1, 1.2, "+0.028, bending as the seed's: " COUPLING },
+    { -0.1, 0.1, 1.4, "-0.028: as at eps 0, the bending boundary is the beta/Phi resonance "
+                      "window near 1.21 (strict k_f); below it torsion 1.084" },
+};
+static const known_diff mode_differs[] = {
+    { 0.1, 0.1, 0.8, "torsion: the seed's bending instability ends between ratio 0.8 and 0.9" },
+    { -0.1, 0.0, 1.4, "torsion on the main boundary; bending only in the beta = 180 resonance "
+                      "window (the strict k_f)" },
+    { -0.1, 0.1, 1.4, "torsion on the main boundary; bending only in the resonance window" },
 };
 
-static int expect_agreement(double xa, double eps, double ratio)
+static const char *known(const known_diff *l, size_t n, double xa, double eps, double ratio)
 {
-    for (size_t i = 0; i < sizeof mode_agrees / sizeof mode_agrees[0]; i++)
-        if (fabs(mode_agrees[i][0] - xa) < 1e-9 && fabs(mode_agrees[i][1] - eps) < 1e-9 &&
-            fabs(mode_agrees[i][2] - ratio) < 1e-9)
-            return 1;
-    return 0;
+    for (size_t i = 0; i < n; i++)
+        if (fabs(l[i].xalpha - xa) < 1e-9 && fabs(l[i].eps - eps) < 1e-9 &&
+            fabs(l[i].ratio - ratio) < 1e-9)
+            return l[i].why;
+    return NULL;
 }
+#define KNOWN(list, xa, eps, r) known(list, sizeof list / sizeof list[0], xa, eps, r)
 
 static const seed_row *find_seed(const seed_row *s, int n, double xa, double eps, double ratio)
 {
@@ -122,6 +138,7 @@ static const char *mode_of(const dt_flutter_boundary *b)
 int main(void)
 {
     tap_state t = { 0, 0 };
+    tap_plan(75);   /* 1 + 2 runs + 40 k_f + 28 modes + 1 + 3 resolution checks, fixed */
     const char *path = getenv("SEED_CSV");
     if (!path)
         path = SEED_CSV;
@@ -144,7 +161,7 @@ int main(void)
     tap_ok(&t, s2 == DT_OK, "Table I at the refined resolution (order 10, near 10, tail 10; "
            "status %d, %ld loads)", s2, fine.aero_calls);
     if (s1 != DT_OK || s2 != DT_OK)
-        return tap_done(&t);
+        return tap_done(&t);   /* the plan then fails too */
 
     int strict_ok = 1, main_ok = 1;
     double worst_strict = 0, worst_main = 0;
@@ -188,11 +205,27 @@ int main(void)
                                      : "");
             if (sd && sd->mode[0])
                 named++;
-            /* the agreement the seed supports */
-            if (expect_agreement(pt->xalpha, pt->eps, pt->ratio[j]))
-                tap_ok(&t, sd && !strcmp(ours, sd->mode),
-                       "x_alpha %g eps %g ratio %g: flutter mode %s, as the seed's (%s)",
-                       pt->xalpha, pt->eps, pt->ratio[j], ours, sd ? sd->mode : "no row");
+            /* as the seed gives it: k_f within 0.015, and its mode */
+            const char *why = KNOWN(kf_differs, pt->xalpha, pt->eps, pt->ratio[j]);
+            int near = !isnan(diff) && fabs(diff) <= 0.015;
+            if (why)
+                tap_todo(near, why, "x_alpha %g eps %g ratio %g: k_f,main %.4f within 0.015 "
+                         "of the seed's %.3f", pt->xalpha, pt->eps, pt->ratio[j], a->main.kf,
+                         sd ? sd->kf : NAN);
+            else
+                tap_ok(&t, near, "x_alpha %g eps %g ratio %g: k_f,main %.4f within 0.015 of "
+                       "the seed's %.3f", pt->xalpha, pt->eps, pt->ratio[j], a->main.kf,
+                       sd ? sd->kf : NAN);
+            if (sd && sd->mode[0]) {
+                const char *mwhy = KNOWN(mode_differs, pt->xalpha, pt->eps, pt->ratio[j]);
+                int same = !strcmp(ours, sd->mode);
+                if (mwhy)
+                    tap_todo(same, mwhy, "x_alpha %g eps %g ratio %g: flutter mode %s, as the "
+                             "seed's (%s)", pt->xalpha, pt->eps, pt->ratio[j], ours, sd->mode);
+                else
+                    tap_ok(&t, same, "x_alpha %g eps %g ratio %g: flutter mode %s, as the "
+                           "seed's (%s)", pt->xalpha, pt->eps, pt->ratio[j], ours, sd->mode);
+            }
         }
     }
     printf("# %d of %d entries with a k_f,main lie within 0.015 of the seed's\n", within,
