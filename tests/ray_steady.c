@@ -61,27 +61,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "tap.h"
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
 typedef double complex cplx;
 
-/* ---- TAP with the plan declared up front --------------------------- */
-static int tap_n, tap_failed;
-static void ok(int pass, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-#include <stdarg.h>
-static void ok(int pass, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    printf("%sok %d - ", pass ? "" : "not ", ++tap_n);
-    vprintf(fmt, ap);
-    putchar('\n');
-    va_end(ap);
-    if (!pass)
-        tap_failed++;
-    fflush(stdout);
-}
 
 /* ---- geometry and blade motion ------------------------------------- */
 typedef struct {
@@ -264,7 +250,7 @@ static int run_tests(void)
     snprintf(path, sizeof path, "%s/steady_cascadeB.csv", dir ? dir : ".");
     int nr = read_csv(path, rows, 32, edges);
 
-    printf("1..30\n");
+    tap_plan(30);
     if (nr != 12) {
         for (int i = 0; i < 30; i++)
             ok(0, "read %s (12 phases and the Edges line)", path);
@@ -350,7 +336,7 @@ static int run_tests(void)
         ok(e < 1e-12, "M %g xi %g sol %g (%d pieces): phase average = blade alone (err %.1e)",
            geo[g][0], geo[g][1], geo[g][2], P.n, e);
     }
-    return tap_failed ? 1 : 0;
+    return done_testing();
 }
 
 int main(int argc, char **argv)

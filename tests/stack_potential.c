@@ -68,6 +68,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "tap.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -302,21 +304,6 @@ static int stack_solve_off(double beta_deg, int N, int m, double kr, double sig,
     return 0;
 }
 
-static int tap_n, tap_failed;
-static void ok(int pass, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-#include <stdarg.h>
-static void ok(int pass, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    printf("%sok %d - ", pass ? "" : "not ", ++tap_n);
-    vprintf(fmt, ap);
-    putchar('\n');
-    va_end(ap);
-    if (!pass)
-        tap_failed++;
-    fflush(stdout);
-}
 
 typedef struct {
     double beta, resd;
@@ -420,7 +407,7 @@ int main(int argc, char **argv)
     snprintf(spath, sizeof spath, "%s/steady_cascadeB.csv", dir ? dir : ".");
     AGrow rows[16];
     int nr = read_ag(path, rows, 16);
-    printf("1..16\n");
+    tap_plan(16);
     if (nr != 12) {
         for (int i = 0; i < 16; i++)
             ok(0, "read %s (12 phases)", path);
@@ -503,13 +490,16 @@ int main(int argc, char **argv)
         double big = cmax4(&rows[r].c), err = cdiff4(&res[r], &rows[r].c) / big;
         if (rows[r].resd < 1)
             printf("ok %d - beta = %g: error %.2e of the largest coefficient # SKIP %.1f deg from a resonance\n",
-                   ++tap_n, rows[r].beta, err, rows[r].resd);
+                   ++tap_count, rows[r].beta, err, rows[r].resd);
         else if (rows[r].resd < 20)
-            printf("%s %d - beta = %g: error %.2e of the largest coefficient # TODO %.1f deg from a resonance: lattice not converged\n",
-                   err < 5e-3 ? "ok" : "not ok", ++tap_n, rows[r].beta, err, rows[r].resd);
+            {
+                char why[80];
+                snprintf(why, sizeof why, "%.1f deg from a resonance: lattice not converged", rows[r].resd);
+                tap_todo(err < 5e-3, why, "beta = %g: error %.2e of the largest coefficient", rows[r].beta, err);
+            }
         else
             ok(err < 5e-3, "beta = %g (%.1f deg from a resonance): error %.2e of the largest coefficient",
                rows[r].beta, rows[r].resd, err);
     }
-    return tap_failed ? 1 : 0;
+    return done_testing();
 }
