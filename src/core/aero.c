@@ -184,27 +184,31 @@ static void image_geometry(const dt_aero *a, double dc, image_op *im)
  * of the blade itself, coming back from the blade below, and the trailing-edge
  * wave of the blade below. */
 static int breakpoints(const dt_aero *a, double above, double below, double *pts, int max)
-{
+{   /* returns the count, or -1 when more than max impacts reach the chord */
     double sn = sin(a->cas.stagger), cs = cos(a->cas.stagger), B = a->d.beta_m;
     int n = 0;
     double sx = above * sn, h = B * above * cs;
-    for (int m = 0; n < max; m++) {
+    for (int m = 0;; m++) {
         double x = sx + (2 * m + 1) * h;      /* hit on this blade's upper surface */
         if (x >= 1.0) break;
+        if (n >= max) return -1;
         pts[n++] = x;
         if (2 * (m + 1) * h >= 1.0) break;   /* reflected wave misses the blade above */
     }
     sx = -below * sn;
     h = B * (-below) * cs;
-    for (int m = 1; n < max; m++) {
+    for (int m = 1;; m++) {
         if (sx + (2 * m - 1) * h > 1.0) break;  /* wave left the blade below */
         double x = 2 * m * h;                /* hit on this blade's lower surface */
         if (x >= 1.0) break;
+        if (n >= max) return -1;
         pts[n++] = x;
     }
     double te = 1.0 + h - sx;                /* trailing-edge wave of the blade below */
-    if (te > 0.0 && te < 1.0 && n < max)
+    if (te > 0.0 && te < 1.0) {
+        if (n >= max) return -1;
         pts[n++] = te;
+    }
     return n;
 }
 
@@ -272,8 +276,8 @@ static void add_values_row(const dt_chord_grid *g, const qpoint *q, int n,
 static void add_integral_row(const dt_chord_grid *g, double lo, double hi, kernel_fn f,
                              const void *ctx, double complex scale, double complex *row)
 {
-    qpoint q[DT_GRID_MAXPIECES * DT_GRID_MAXORDER];
-    double complex v[DT_GRID_MAXPIECES * DT_GRID_MAXORDER];
+    qpoint q[g->n];            /* quad_points writes at most g->n */
+    double complex v[g->n];
     int n = quad_points(g, lo, hi, q);
     for (int i = 0; i < n; i++)
         v[i] = f(ctx, q[i].t);
@@ -334,7 +338,8 @@ static double complex f_r(const void *c, double t)
 
 /* ---- per-k set-up --------------------------------------------------------- */
 
-static int near_images(const dt_aero *a, kstate *s, int r, int q, pair_op *p)
+/* The images summed directly; DT_ERESOLUTION past MAXNEAR of them. */
+static dt_status near_images(const dt_aero *a, kstate *s, int r, int q, pair_op *p)
 {
     double S = a->d.spacing, P = s->P;
     double sn = sin(a->cas.stagger), cs = cos(a->cas.stagger);
@@ -355,7 +360,7 @@ static int near_images(const dt_aero *a, kstate *s, int r, int q, pair_op *p)
     p->nnear = 0;
     p->near = calloc(MAXNEAR, sizeof *p->near);
     if (!p->near)
-        return -1;
+        return DT_ENOMEM;
     for (int m = mhi; m > mfar; m--) {
         if (m == 0 && q == r)
             continue;
@@ -365,18 +370,23 @@ static int near_images(const dt_aero *a, kstate *s, int r, int q, pair_op *p)
         if (dc > 0 && !(im.sigma < 1.0))
             continue;
         if (p->nnear >= MAXNEAR)
-            return -1;
+            return DT_ERESOLUTION;
         im.m = m;
         p->near[p->nnear++] = im;
     }
-    return 0;
+    return DT_OK;
 }
 
-static int build_inner_grid(const dt_aero *a, kstate *s, int r)
+static dt_status build_inner_grid(const dt_aero *a, kstate *s, int r)
 {
-    double pts[4 * DT_GRID_MAXPIECES];
-    int n = 0;
     const dt_chord_grid *g = &s->bl[r].g;
+    int cap = g->npieces;
+    for (int q = 0; q < s->K; q++)
+        cap += s->pr[r][q].nnear * (s->bl[q].g.npieces + 1);
+    double *pts = malloc(sizeof(double) * (cap > 0 ? cap : 1));
+    if (!pts)
+        return DT_ENOMEM;
+    int n = 0;
     for (int i = 1; i < g->npieces; i++)
         pts[n++] = g->brk[i];
     for (int q = 0; q < s->K; q++) {
@@ -386,14 +396,16 @@ static int build_inner_grid(const dt_aero *a, kstate *s, int r)
             double sg = p->near[i].sigma;
             if (!(sg > -1.0 && sg < 1.0))
                 continue;
-            for (int j = 0; j <= gs->npieces && n < 4 * DT_GRID_MAXPIECES; j++) {
+            for (int j = 0; j <= gs->npieces; j++) {
                 double x = sg + gs->brk[j];
                 if (x > 0.0 && x < 1.0)
                     pts[n++] = x;
             }
         }
     }
-    return dt_grid_build(&s->bl[r].ig, pts, n, 1e-9, order_at(a->res.inner_order, s->k));
+    dt_status st = dt_grid_build(&s->bl[r].ig, pts, n, 1e-9, order_at(a->res.inner_order, s->k));
+    free(pts);
+    return st;
 }
 
 /* W[i][k]: int_0^{x_i} K0(x_i - t) u(t) dt = sum_k W[i][k] u(t_k) */
@@ -429,8 +441,8 @@ static int build_upwash_row(kstate *s, int q, image_op *im)
 {
     const dt_chord_grid *g = &s->bl[q].g;
     const dt_kg *kg = &s->kg;
-    qpoint qp[DT_GRID_MAXPIECES * DT_GRID_MAXORDER];
-    double complex v[DT_GRID_MAXPIECES * DT_GRID_MAXORDER];
+    qpoint qp[g->n];
+    double complex v[g->n];
     im->C = calloc((size_t)g->n, sizeof *im->C);
     if (!im->C)
         return -1;
@@ -580,6 +592,7 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
 static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
 {
     kstate_free(s);
+    dt_status st;
     s->K = K;
     s->k = k;
     dt_kg_init(&s->kg, a->cas.mach, k);
@@ -593,33 +606,40 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
         double below = (r > 0 ? s->c[r - 1] : s->c[K - 1] - s->P) - s->c[r];
         double pts[2 * DT_GRID_MAXPIECES];
         int n = breakpoints(a, above, below, pts, 2 * DT_GRID_MAXPIECES);
-        if (dt_grid_build(&s->bl[r].g, pts, n, 1e-9, order_at(a->res.order, k)))
-            goto nomem;
+        st = n < 0 ? DT_ERESOLUTION : dt_grid_build(&s->bl[r].g, pts, n, 1e-9, order_at(a->res.order, k));
+        if (st != DT_OK)
+            goto fail;
     }
     for (int r = 0; r < K; r++)
         for (int q = 0; q < K; q++)
-            if (near_images(a, s, r, q, &s->pr[r][q]))
-                goto nomem;
+            if ((st = near_images(a, s, r, q, &s->pr[r][q])) != DT_OK)
+                goto fail;
+    st = DT_ENOMEM;   /* what can fail from here on */
     for (int r = 0; r < K; r++) {
-        if (build_inner_grid(a, s, r) || build_w(s, r))
-            goto nomem;
+        dt_status sg = build_inner_grid(a, s, r);
+        if (sg != DT_OK) {
+            st = sg;
+            goto fail;
+        }
+        if (build_w(s, r))
+            goto fail;
         blade_op *b = &s->bl[r];
         b->k0 = malloc(sizeof(double complex) * b->g.n);
         if (!b->k0)
-            goto nomem;
+            goto fail;
         for (int i = 0; i < b->g.n; i++)
             b->k0[i] = dt_kernel_k0(&s->kg, b->g.x[i]);
         for (int j = 0; j < 2; j++) {
             b->fiso[j] = malloc(sizeof(double complex) * b->g.n);
             if (!b->fiso[j])
-                goto nomem;
+                goto fail;
             dt_plate_pressure(a->cas.mach, k, j, b->g.n, b->g.x, b->fiso[j]);
         }
     }
     for (int r = 0; r < K; r++)
         for (int q = 0; q < K; q++)
             if (build_image_ops(s, r, q) || build_tail(a, s, r, q))
-                goto nomem;
+                goto fail;
     s->off[0] = 0;
     for (int r = 0; r < K; r++)
         s->off[r + 1] = s->off[r] + s->bl[r].g.n;
@@ -628,12 +648,12 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
     s->X = malloc(sizeof(double complex) * s->ntot * 2 * K);
     s->ipiv = malloc(sizeof(lapack_int) * s->ntot);
     if (!s->M || !s->X || !s->ipiv)
-        goto nomem;
+        goto fail;
     s->valid = 1;
     return DT_OK;
-nomem:
+fail:   /* st: DT_ERESOLUTION for a fixed limit, DT_ENOMEM for an allocation */
     kstate_free(s);
-    return DT_ENOMEM;
+    return st;
 }
 
 /* ---- per-phase assembly and solution --------------------------------------- */

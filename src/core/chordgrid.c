@@ -4,6 +4,7 @@
 #include <gsl/gsl_integration.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 void dt_gauss_legendre(int order, double *x, double *w)
 {
@@ -19,13 +20,16 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double merge, int order)
+dt_status dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double merge, int order)
 {
-    if (order < 2 || order > DT_GRID_MAXORDER)
-        return -1;
-    double tmp[4 * DT_GRID_MAXPIECES];
+    memset(g, 0, sizeof *g);
+    if (order < 2 || order > DT_GRID_MAXORDER || npts < 0)
+        return DT_EINVAL;
+    double *tmp = malloc(sizeof(double) * (npts > 0 ? npts : 1));
+    if (!tmp)
+        return DT_ENOMEM;
     int m = 0;
-    for (int i = 0; i < npts && m < 4 * DT_GRID_MAXPIECES; i++)
+    for (int i = 0; i < npts; i++)
         if (pts[i] > merge && pts[i] < 1.0 - merge)
             tmp[m++] = pts[i];
     qsort(tmp, m, sizeof *tmp, cmp_double);
@@ -34,10 +38,13 @@ int dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double merge, i
     for (int i = 0; i < m; i++) {
         if (tmp[i] - g->brk[g->npieces] < merge)
             continue;
-        if (g->npieces + 1 >= DT_GRID_MAXPIECES)
-            return -1;
+        if (g->npieces + 1 >= DT_GRID_MAXPIECES) {   /* never dropped silently */
+            free(tmp);
+            return DT_ERESOLUTION;
+        }
         g->brk[++g->npieces] = tmp[i];
     }
+    free(tmp);
     g->brk[++g->npieces] = 1.0;
     g->order = order;
     g->n = g->npieces * order;
@@ -45,7 +52,7 @@ int dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double merge, i
     g->w = malloc(sizeof(double) * g->n);
     if (!g->x || !g->w) {
         dt_grid_free(g);
-        return -1;
+        return DT_ENOMEM;
     }
     dt_gauss_legendre(order, g->ref, g->refw);
     for (int j = 0; j < order; j++) {
@@ -61,7 +68,7 @@ int dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double merge, i
             g->w[p * order + j] = h * g->refw[j];
         }
     }
-    return 0;
+    return DT_OK;
 }
 
 void dt_grid_free(dt_chord_grid *g)

@@ -8,7 +8,12 @@
 #ifndef DT_CHORDGRID_H
 #define DT_CHORDGRID_H
 
-enum { DT_GRID_MAXPIECES = 48, DT_GRID_MAXORDER = 32 };
+#include "status.h"
+
+/* Pieces: high solidity and M cos(xi) -> 1 put many Mach-wave impacts on a
+ * chord (each near image's breakpoints shifted); past the limit the build
+ * says so (DT_ERESOLUTION), it never drops a breakpoint. */
+enum { DT_GRID_MAXPIECES = 256, DT_GRID_MAXORDER = 32 };
 
 typedef struct {
     int npieces;
@@ -22,9 +27,10 @@ typedef struct {
 } dt_chord_grid;
 
 /* Build a grid from interior breakpoints (any order, duplicates and points
- * outside (0,1) ignored; points closer than `merge` are merged).  Returns 0, or
- * -1 when out of memory or when the limits above are exceeded. */
-int dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double merge, int order);
+ * outside (0,1) ignored; points closer than `merge` are merged).  Returns
+ * DT_OK, DT_EINVAL (order out of range), DT_ERESOLUTION (more pieces than
+ * DT_GRID_MAXPIECES) or DT_ENOMEM. */
+dt_status dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double merge, int order);
 void dt_grid_free(dt_chord_grid *g);
 
 /* The piece containing y (0 <= y <= 1), or -1 outside [0, 1]. */
