@@ -3,6 +3,7 @@
 # digits), the resonance marks of the table format, and clear refusals.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 cd "$SCRATCH" || exit 1
+plan 20    # fixed: a test that drops out fails the plan
 
 run -q -e 'cascade B; set k 1; set format csv; aero'
 expect 0 "aero prints a CSV table" '^beta_deg,' '^$'
@@ -106,5 +107,4 @@ expect 1 "aero refuses a phase that is not a number" '^$' '1x'
 run -q -e 'cascade B; set k 1; aero nan'
 expect 1 "aero refuses nan" '^$' 'nan'
 
-echo "1..$tap_n"
-exit $((tap_failed > 0))
+finish

@@ -442,6 +442,8 @@ static void test_refusals(void)
 
 int main(void)
 {
+    tap_plan(29);   /* fixed: 5 plate, 2 steady, 2 A&G, 2 averages, 1 eps = 0, 5 + 3 convergence,
+                       2 continuity, 7 refusals; a check that drops out fails the plan */
     test_isolated_plate();
     test_steady_limit();
     test_adamczyk_goldstein();
