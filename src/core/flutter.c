@@ -59,6 +59,7 @@ void dt_flutter_opts_default(dt_flutter_opts *o)
     o->resnpts = 8;
     o->resonances = 1;
     o->kwidth = 0.002;
+    o->threads = 1;
 }
 
 static dt_status refuse(char *msg, unsigned long len, dt_status s, const char *text)

@@ -53,6 +53,9 @@ typedef struct {
     double kwidth;      /* w: the search cannot miss an unstable interval of a
                            phase wider than w (default 0.002; see
                            dt_flutter_search) */
+    int threads;        /* worker threads for independent phases and sweep
+                           points; results do not depend on it (default 1;
+                           the CLI's `set threads` defaults to the core count) */
 } dt_flutter_opts;
 
 /* Caller hooks for long computations (any member may be NULL). */
