@@ -301,7 +301,7 @@ static double complex chord_integral(kernel_fn f, const void *ctx, double k, dou
         for (int i = 0; i < 3; i++)
             for (int sg = -1; sg <= (i ? 1 : -1); sg += 2) {
                 double t = mid + sg * x5[i] * half;
-                acc += w5[i] * half * (k != 0.0 ? cexp(-I * k * t) : 1.0) * f(ctx, t);
+                acc += w5[i] * half * (k != 0.0 ? dt_cis(-k * t) : 1.0) * f(ctx, t);
             }
     }
     return acc;
@@ -434,7 +434,7 @@ static double complex f_upwash_rho(const void *ctx, double rho)
 {
     const uctx *u = ctx;
     double sv = sqrt(rho * rho + u->Y * u->Y);
-    return cexp(I * u->kg->k * (u->sx + sv)) * dt_kernel_r(u->kg, u->Y, sv) * rho / sv;
+    return dt_cis(u->kg->k * (u->sx + sv)) * dt_kernel_r(u->kg, u->Y, sv) * rho / sv;
 }
 
 static int build_upwash_row(kstate *s, int q, image_op *im)
@@ -449,7 +449,7 @@ static int build_upwash_row(kstate *s, int q, image_op *im)
     double hmax = 2.5 / (kg->mu + kg->delta + kg->k);
     if (hmax > 0.25) hmax = 0.25;
     uctx u = { kg, im->Y, im->sx };
-    double complex edge = cexp(I * kg->k * im->sigma) * dt_upwash_cone(kg, im->Y);
+    double complex edge = dt_cis(kg->k * im->sigma) * dt_upwash_cone(kg, im->Y);
     int n = quad_points(g, 0.0, -im->sigma, qp);
     double complex J = 0;
     double rprev = 0.0;
@@ -457,7 +457,7 @@ static int build_upwash_row(kstate *s, int q, image_op *im)
         double sv = -im->sx - qp[i].t, rho = sqrt((sv - im->Y) * (sv + im->Y));
         J += chord_integral(f_upwash_rho, &u, 0.0, rprev, rho, hmax);
         rprev = rho;
-        v[i] = cexp(I * kg->k * qp[i].t) * (edge + J);
+        v[i] = dt_cis(kg->k * qp[i].t) * (edge + J);
     }
     add_values_row(g, qp, n, v, 1.0, im->C);
     return 0;
@@ -482,7 +482,7 @@ static int build_image_ops(kstate *s, int r, int q)
             im->A = calloc((size_t)bt->g.n * ns, sizeof *im->A);
             if (!im->A)
                 return -1;
-            double complex e = cexp(-I * s->kg.delta * im->Y);
+            double complex e = dt_cis(-s->kg.delta * im->Y);
             for (int k = 0; k < bt->g.n; k++) {
                 double x = bt->g.x[k];
                 double complex *row = im->A + (size_t)k * ns;
@@ -575,7 +575,7 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
                 double Y = B * P * v * cs;
                 double sarg = p->u[l] + P * v * sn;
                 double complex R = dt_kernel_r_half(g, Y, sarg, sgn ? -1 : 1);
-                f[i] = R * cexp(-I * p->theta[sgn] * v) * sqrt(v);
+                f[i] = R * dt_cis(-p->theta[sgn] * v) * sqrt(v);
             }
             vandermonde(nt, tau, f, c);
             double sc = 1.0;
@@ -629,12 +629,10 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
             goto fail;
         for (int i = 0; i < b->g.n; i++)
             b->k0[i] = dt_kernel_k0(&s->kg, b->g.x[i]);
-        for (int j = 0; j < 2; j++) {
-            b->fiso[j] = malloc(sizeof(double complex) * b->g.n);
-            if (!b->fiso[j])
+        for (int j = 0; j < 2; j++)
+            if (!(b->fiso[j] = malloc(sizeof(double complex) * b->g.n)))
                 goto fail;
-            dt_plate_pressure(a->cas.mach, k, j, b->g.n, b->g.x, b->fiso[j]);
-        }
+        dt_plate_pressure(a->cas.mach, k, b->g.n, b->g.x, b->fiso[0], b->fiso[1]);
     }
     for (int r = 0; r < K; r++)
         for (int q = 0; q < K; q++)
@@ -680,13 +678,13 @@ static dt_status tail_kernel(const dt_aero *a, const kstate *s, pair_op *p, doub
     for (int l = 0; l < p->nu; l++)
         T[l] = 0;
     for (int sgn = 0; sgn < 2; sgn++) {
-        double complex z = cexp(I * (p->theta[sgn] - phase));
+        double complex z = dt_cis(p->theta[sgn] - phase);
         if (cabs(1.0 - z) < 1e-13)
             return DT_ESINGULAR;
         double complex phi[MAXTAIL];
         if (dt_lerch_half(z, p->N0 + p->b, nterms, phi) != DT_OK)
             return DT_ESINGULAR;
-        double complex pre = cexp(I * (p->theta[sgn] * p->b + (p->theta[sgn] - phase) * p->N0));
+        double complex pre = dt_cis(p->theta[sgn] * p->b + (p->theta[sgn] - phase) * p->N0);
         for (int l = 0; l < p->nu; l++) {
             double complex acc = 0;
             for (int j = 0; j < nterms; j++)
@@ -772,13 +770,13 @@ static void le_upwash_vector(const kstate *s, const pair_op *p, const blade_op *
         double x = bs->g.x[j];
         J += chord_integral(f_tail_le, &c, s->k, xprev, x, p->hmax);
         xprev = x;
-        cvec[j] = bs->g.w[j] * cexp(I * s->k * x) * (cf0 - J);
+        cvec[j] = bs->g.w[j] * dt_cis(s->k * x) * (cf0 - J);
     }
     for (int i = 0; i < p->nnear; i++) {
         const image_op *im = &p->near[i];
         if (!im->C)
             continue;
-        double complex e = cexp(I * im->m * phase);
+        double complex e = dt_cis(im->m * phase);
         for (int j = 0; j < ns; j++)
             cvec[j] += e * im->C[j];
     }
@@ -829,7 +827,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             }
             for (int i = 0; i < p->nnear; i++) {
                 const image_op *im = &p->near[i];
-                double complex e = cexp(I * im->m * phase);
+                double complex e = dt_cis(im->m * phase);
                 for (size_t t = 0; t < (size_t)ni * ns; t++)
                     Qs[t] += e * im->Q[t];
             }
@@ -851,7 +849,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 const image_op *im = &p->near[i];
                 if (!im->A)
                     continue;
-                double complex e = cexp(I * im->m * phase);
+                double complex e = dt_cis(im->m * phase);
                 for (int row = 0; row < nt; row++)
                     for (int j = 0; j < ns; j++)
                         blk[(size_t)row * N + j] += e * im->A[(size_t)row * ns + j];

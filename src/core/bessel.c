@@ -1,16 +1,20 @@
-/* bessel.c — the fast J0, J1 of bessel.h: Chebyshev fits made once per
- * process from GSL (pthread_once, so threads may share them). */
+/* bessel.c — the fast J0, J1, Y0, Y1 of bessel.h: fits made once per process
+ * from GSL (pthread_once, so threads may share them). */
 #include "bessel.h"
 
 #include <gsl/gsl_sf_bessel.h>
 #include <math.h>
 #include <pthread.h>
 
-enum { NA = 20, NB = 16 };
+/* Region A, [0, XA]: NPIECE pieces, polynomials of degree DEG in the local
+ * variable u in [-1, 1].  Region B, x > XA: NB Chebyshev terms in 16/x - 1. */
+enum { NPIECE = 32, DEG = 9, NB = 16 };
 static const double XA = 8.0;
+static const double PIECES_PER_UNIT = NPIECE / 8.0;
 
-static double cj0[NA], cj1x[NA];        /* region A, in t = 2 (x/8)^2 - 1 */
-static double cp[2][NB], cq[2][NB];     /* region B, in t = 16/x - 1 */
+enum { F_J0, F_J1X, F_G0, F_G1, NFUN };   /* J0, J1/x, g0, g1 (bessel.h) */
+static double poly[NPIECE][NFUN][DEG + 1];  /* monomial coefficients in u */
+static double cp[2][NB], cq[2][NB];         /* region B, in t = 16/x - 1 */
 static pthread_once_t fitted = PTHREAD_ONCE_INIT;
 
 /* Chebyshev coefficients of f on [-1, 1] from its values at the n points
@@ -26,6 +30,30 @@ static void cheb_fit(const double *f, int n, double *c)
     c[0] *= 0.5;
 }
 
+/* The monomial coefficients m[] of sum_j c_j T_j(u), j < n (T_{j+1} = 2u T_j
+ * - T_{j-1}); on [-1, 1] with n = 10 the conversion costs < 1e-15. */
+static void cheb_to_monomial(const double *c, int n, double *m)
+{
+    double tprev[DEG + 1] = { 1.0 }, tcur[DEG + 1] = { 0.0, 1.0 };
+    for (int i = 0; i < n; i++)
+        m[i] = 0.0;
+    m[0] += c[0];
+    if (n > 1)
+        m[1] += c[1];
+    for (int j = 2; j < n; j++) {
+        double tnext[DEG + 1] = { 0 };
+        for (int i = 0; i < n; i++) {
+            if (i > 0) tnext[i] += 2.0 * tcur[i - 1];
+            tnext[i] -= tprev[i];
+        }
+        for (int i = 0; i < n; i++) {
+            m[i] += c[j] * tnext[i];
+            tprev[i] = tcur[i];
+            tcur[i] = tnext[i];
+        }
+    }
+}
+
 static double cheb_sum(const double *c, int n, double t)
 {
     double b0 = 0, b1 = 0;
@@ -37,55 +65,131 @@ static double cheb_sum(const double *c, int n, double t)
     return t * b0 - b1 + c[0];
 }
 
+static double horner(const double *m, double u)
+{
+    double v = m[DEG];
+    for (int i = DEG - 1; i >= 0; i--)
+        v = v * u + m[i];
+    return v;
+}
+
+/* The four region-A functions at x > 0 from GSL. */
+static void exact_a(double x, double f[NFUN])
+{
+    double j0 = gsl_sf_bessel_J0(x), j1 = gsl_sf_bessel_J1(x), l = M_2_PI * log(0.5 * x);
+    f[F_J0] = j0;
+    f[F_J1X] = j1 / x;
+    f[F_G0] = gsl_sf_bessel_Y0(x) - l * j0;
+    f[F_G1] = gsl_sf_bessel_Y1(x) - l * j1 + M_2_PI / x;
+}
+
 static void fit_all(void)
 {
-    double fa[NA], fb[NA];
-    for (int k = 0; k < NA; k++) {
-        double t = cos(M_PI * (k + 0.5) / NA), x = XA * sqrt(0.5 * (t + 1.0));
-        fa[k] = gsl_sf_bessel_J0(x);
-        fb[k] = x > 1e-8 ? gsl_sf_bessel_J1(x) / x : 0.5;
+    const int n = DEG + 1;
+    for (int p = 0; p < NPIECE; p++) {
+        double v[NFUN][DEG + 1];
+        for (int k = 0; k < n; k++) {
+            double u = cos(M_PI * (k + 0.5) / n), x = (p + 0.5 * (u + 1.0)) / PIECES_PER_UNIT;
+            double f[NFUN];
+            exact_a(x, f);
+            for (int q = 0; q < NFUN; q++)
+                v[q][k] = f[q];
+        }
+        for (int q = 0; q < NFUN; q++) {
+            double c[DEG + 1];
+            cheb_fit(v[q], n, c);
+            cheb_to_monomial(c, n, poly[p][q]);
+        }
     }
-    cheb_fit(fa, NA, cj0);
-    cheb_fit(fb, NA, cj1x);
     /* P + iQ = sqrt(pi x/2) (J + iY) e^{-i chi}: the modulus-phase form */
-    for (int n = 0; n < 2; n++) {
+    for (int o = 0; o < 2; o++) {
         double fp[NB], fq[NB];
         for (int k = 0; k < NB; k++) {
             double t = cos(M_PI * (k + 0.5) / NB), x = 2.0 * XA / (t + 1.0);
-            double chi = x - n * M_PI / 2 - M_PI / 4, s = sqrt(M_PI * x / 2);
-            double J = n ? gsl_sf_bessel_J1(x) : gsl_sf_bessel_J0(x);
-            double Y = n ? gsl_sf_bessel_Y1(x) : gsl_sf_bessel_Y0(x);
+            double chi = x - o * M_PI / 2 - M_PI / 4, s = sqrt(M_PI * x / 2);
+            double J = o ? gsl_sf_bessel_J1(x) : gsl_sf_bessel_J0(x);
+            double Y = o ? gsl_sf_bessel_Y1(x) : gsl_sf_bessel_Y0(x);
             fp[k] = s * (J * cos(chi) + Y * sin(chi));
             fq[k] = s * (Y * cos(chi) - J * sin(chi));
         }
-        cheb_fit(fp, NB, cp[n]);
-        cheb_fit(fq, NB, cq[n]);
+        cheb_fit(fp, NB, cp[o]);
+        cheb_fit(fq, NB, cq[o]);
     }
+}
+
+/* Region A: the piece of x and its local variable. */
+static const double *piece(double x, double *u)
+{
+    int p = (int)(x * PIECES_PER_UNIT);
+    if (p >= NPIECE)
+        p = NPIECE - 1;
+    *u = 2.0 * (x * PIECES_PER_UNIT - p) - 1.0;
+    return &poly[p][0][0];
+}
+
+/* Region B: P_n, Q_n and the phase chi_0 = x - pi/4 (chi_1 = chi_0 - pi/2). */
+typedef struct { double a, c0, s0, p0, q0, p1, q1; } hankel_form;
+
+static void hankel(double x, hankel_form *h)
+{
+    double t = 2.0 * XA / x - 1.0, sn = sin(x), cs = cos(x);
+    h->a = sqrt(2.0 / (M_PI * x));
+    h->c0 = (cs + sn) * M_SQRT1_2;
+    h->s0 = (sn - cs) * M_SQRT1_2;
+    h->p0 = cheb_sum(cp[0], NB, t);
+    h->q0 = cheb_sum(cq[0], NB, t);
+    h->p1 = cheb_sum(cp[1], NB, t);
+    h->q1 = cheb_sum(cq[1], NB, t);
 }
 
 void dt_bessel_j01(double x, double *j0, double *j1)
 {
     pthread_once(&fitted, fit_all);
     if (x <= XA) {
-        double t = 2.0 * (x / XA) * (x / XA) - 1.0;
-        *j0 = cheb_sum(cj0, NA, t);
-        *j1 = x * cheb_sum(cj1x, NA, t);
+        double u;
+        const double *m = piece(x, &u);
+        *j0 = horner(m + F_J0 * (DEG + 1), u);
+        *j1 = x * horner(m + F_J1X * (DEG + 1), u);
         return;
     }
-    double t = 2.0 * XA / x - 1.0, a = sqrt(2.0 / (M_PI * x));
-    double sn = sin(x), cs = cos(x);
-    double c0 = (cs + sn) * M_SQRT1_2, s0 = (sn - cs) * M_SQRT1_2;   /* chi_0 = x - pi/4 */
-    /* chi_1 = chi_0 - pi/2: cos chi_1 = s0, sin chi_1 = -c0 */
-    *j0 = a * (cheb_sum(cp[0], NB, t) * c0 - cheb_sum(cq[0], NB, t) * s0);
-    *j1 = a * (cheb_sum(cp[1], NB, t) * s0 + cheb_sum(cq[1], NB, t) * c0);
+    hankel_form h;
+    hankel(x, &h);
+    /* cos chi_1 = s0, sin chi_1 = -c0 */
+    *j0 = h.a * (h.p0 * h.c0 - h.q0 * h.s0);
+    *j1 = h.a * (h.p1 * h.s0 + h.q1 * h.c0);
 }
 
 double dt_bessel_j1x(double x)
 {
     pthread_once(&fitted, fit_all);
-    if (x <= XA)
-        return cheb_sum(cj1x, NA, 2.0 * (x / XA) * (x / XA) - 1.0);
+    if (x <= XA) {
+        double u;
+        const double *m = piece(x, &u);
+        return horner(m + F_J1X * (DEG + 1), u);
+    }
     double j0, j1;
     dt_bessel_j01(x, &j0, &j1);
     return j1 / x;
+}
+
+void dt_bessel_jy01(double x, double *j0, double *j1, double *y0, double *y1)
+{
+    pthread_once(&fitted, fit_all);
+    if (x <= XA) {
+        double u;
+        const double *m = piece(x, &u);
+        double l = M_2_PI * log(0.5 * x);
+        *j0 = horner(m + F_J0 * (DEG + 1), u);
+        *j1 = x * horner(m + F_J1X * (DEG + 1), u);
+        *y0 = l * *j0 + horner(m + F_G0 * (DEG + 1), u);
+        *y1 = l * *j1 - M_2_PI / x + horner(m + F_G1 * (DEG + 1), u);
+        return;
+    }
+    hankel_form h;
+    hankel(x, &h);
+    *j0 = h.a * (h.p0 * h.c0 - h.q0 * h.s0);
+    *j1 = h.a * (h.p1 * h.s0 + h.q1 * h.c0);
+    /* Y_n = a (P_n sin chi_n + Q_n cos chi_n) */
+    *y0 = h.a * (h.p0 * h.s0 + h.q0 * h.c0);
+    *y1 = h.a * (-h.p1 * h.c0 + h.q1 * h.s0);
 }

@@ -2,16 +2,34 @@
 #include "chordgrid.h"
 
 #include <gsl/gsl_integration.h>
+#include <pthread.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+/* The reference rules of every order the grids use, made once per process
+ * (GSL computes the orders it has no table for by Newton iteration, which
+ * cost more than a whole grid build; pthread_once, so threads share them). */
+static double gl_x[DT_GRID_MAXORDER + 1][DT_GRID_MAXORDER], gl_w[DT_GRID_MAXORDER + 1][DT_GRID_MAXORDER];
+static pthread_once_t gl_made = PTHREAD_ONCE_INIT;
+
+static void make_rules(void)
+{
+    for (int order = 1; order <= DT_GRID_MAXORDER; order++) {
+        gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(order);
+        for (int i = 0; t && i < order; i++)
+            gsl_integration_glfixed_point(-1.0, 1.0, i, &gl_x[order][i], &gl_w[order][i], t);
+        gsl_integration_glfixed_table_free(t);
+    }
+}
+
 void dt_gauss_legendre(int order, double *x, double *w)
 {
-    gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(order);
-    for (int i = 0; i < order; i++)
-        gsl_integration_glfixed_point(-1.0, 1.0, i, &x[i], &w[i], t);
-    gsl_integration_glfixed_table_free(t);
+    pthread_once(&gl_made, make_rules);
+    for (int i = 0; i < order; i++) {
+        x[i] = gl_x[order][i];
+        w[i] = gl_w[order][i];
+    }
 }
 
 static int cmp_double(const void *a, const void *b)

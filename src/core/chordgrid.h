@@ -41,7 +41,8 @@ int dt_grid_piece(const dt_chord_grid *g, double y);
  * or -1 when y lies outside [0, 1]. */
 int dt_grid_interp(const dt_chord_grid *g, double y, double *wt);
 
-/* Reference Gauss–Legendre rule of `order` points on [-1, 1]. */
+/* Reference Gauss–Legendre rule of `order` points on [-1, 1], 1 <= order <=
+ * DT_GRID_MAXORDER (tabulated once per process). */
 void dt_gauss_legendre(int order, double *x, double *w);
 
 #endif

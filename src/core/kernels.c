@@ -1,11 +1,10 @@
-/* kernels.c — evaluation of the cascade kernels of kernels.h with GSL Bessel
- * functions.  J1(z)/z and J2(z)/z^2 are entire; their small-z series avoid
+/* kernels.c — evaluation of the cascade kernels of kernels.h with the fast
+ * Bessel functions of bessel.h.  J1(z)/z and J2(z)/z^2 are entire; their small-z series avoid
  * cancellation near the Mach line where z -> 0. */
 #include "kernels.h"
 
 #include "bessel.h"
 
-#include <gsl/gsl_sf_bessel.h>
 #include <math.h>
 
 void dt_kg_init(dt_kg *g, double mach, double k)
@@ -22,14 +21,14 @@ double complex dt_kernel_k0(const dt_kg *g, double s)
 {
     double j0, j1;
     dt_bessel_j01(g->mu * s, &j0, &j1);
-    return cexp(-I * g->delta * s) * j0;
+    return dt_cis(-g->delta * s) * j0;
 }
 
 double complex dt_kernel_b(const dt_kg *g, double Y, double s)
 {
     double j0, j1;
     dt_bessel_j01(g->mu * s, &j0, &j1);
-    return cexp(-I * g->delta * s) * (-g->mu * j1 - 0.5 * g->mu * g->mu * Y * j0);
+    return dt_cis(-g->delta * s) * (-g->mu * j1 - 0.5 * g->mu * g->mu * Y * j0);
 }
 
 /* J1(z)/z and J2(z)/z^2.  Below z = 0.5 their Taylor series (error < 1e-13);
@@ -57,16 +56,17 @@ double complex dt_kernel_r(const dt_kg *g, double Y, double s)
     double z = g->mu * sqrt((s - Y) * (s + Y));
     double a, b;
     j12_scaled(z, &a, &b);
-    return mu2 * cexp(-I * g->delta * s) * (a + mu2 * Y * Y * b);
+    return mu2 * dt_cis(-g->delta * s) * (a + mu2 * Y * Y * b);
 }
 
 double complex dt_kernel_r_half(const dt_kg *g, double Y, double s, int sign)
 {
     double mu2 = g->mu * g->mu;
     double z = g->mu * sqrt((s - Y) * (s + Y));
-    double j1 = gsl_sf_bessel_J1(z), y1 = gsl_sf_bessel_Y1(z);
-    double j2 = 2.0 * j1 / z - gsl_sf_bessel_J0(z);
-    double y2 = 2.0 * y1 / z - gsl_sf_bessel_Y0(z);
+    double j0, j1, y0, y1;
+    dt_bessel_jy01(z, &j0, &j1, &y0, &y1);
+    double j2 = 2.0 * j1 / z - j0;
+    double y2 = 2.0 * y1 / z - y0;
     double complex h1 = j1 + sign * I * y1, h2 = j2 + sign * I * y2;
-    return 0.5 * mu2 * cexp(-I * g->delta * s) * (h1 / z + mu2 * Y * Y * h2 / (z * z));
+    return 0.5 * mu2 * dt_cis(-g->delta * s) * (h1 / z + mu2 * Y * Y * h2 / (z * z));
 }

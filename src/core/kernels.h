@@ -16,12 +16,19 @@
 #define DT_KERNELS_H
 
 #include <complex.h>
+#include <math.h>
 
 typedef struct {
     double k, mach, B, delta, mu;
 } dt_kg;   /* the Klein–Gordon parameters at one reduced frequency */
 
 void dt_kg_init(dt_kg *g, double mach, double k);
+
+/* e^{it} for real t: cexp's general complex path costs twice a sincos. */
+static inline double complex dt_cis(double t)
+{
+    return CMPLX(cos(t), sin(t));
+}
 
 double complex dt_kernel_k0(const dt_kg *g, double s);
 double complex dt_kernel_b(const dt_kg *g, double Y, double s);

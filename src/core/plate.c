@@ -2,57 +2,67 @@
  * of the (entire) Bessel kernel.  With F(x) = int_0^x e^{-i delta s} J0(mu s) ds
  * and G(x) = int_0^x s e^{-i delta s} J0(mu s) ds:
  *   w = 1:        dp = -(2/B) [ ik F + F' ]
- *   w = x - 1/2:  dp = -(2/B) [ ik ((x - 1/2) F - G) + F - F'/2 ]          */
+ *   w = x - 1/2:  dp = -(2/B) [ ik ((x - 1/2) F - G) + F - F'/2 ]
+ * F and G at ascending chord points are accumulated panel by panel between
+ * neighbouring points, so each point costs one short panel, not a rule over
+ * [0, x]. */
 #include "plate.h"
 
+#include "bessel.h"
+#include "chordgrid.h"
+#include "kernels.h"
+
 #include <gsl/gsl_integration.h>
-#include <gsl/gsl_sf_bessel.h>
 #include <math.h>
 
-enum { PLATE_GL = 48 };   /* nodes per integral: far beyond 1e-12 for k <= 10 */
+enum { PANEL_GL = 10, PLATE_GL = 48 };
+/* Panels keep the phase (delta + mu) h below 1.5 rad and h <= 1/4: a
+ * 10-point rule is then exact to ~1e-15 on the entire integrand. */
+static const double PANEL_PHASE = 1.5, PANEL_MAX = 0.25;
 
-static void kernel_integrals(double delta, double mu, double x,
-                             const gsl_integration_glfixed_table *t,
-                             double complex *F, double complex *G)
+typedef struct { double complex F, G; double at; } running;
+
+/* Advance the integrals F, G from r->at to x (any x >= 0; restarts from 0 when
+ * x lies behind). */
+static void advance(double delta, double mu, const double *gx, const double *gw, running *r,
+                    double x)
 {
-    double complex f = 0, g = 0;
-    for (size_t i = 0; i < t->n; i++) {
-        double s, w;
-        gsl_integration_glfixed_point(0.0, x, i, &s, &w, t);
-        double complex e = cexp(-I * delta * s) * gsl_sf_bessel_J0(mu * s);
-        f += w * e;
-        g += w * s * e;
+    if (x < r->at)
+        *r = (running){ 0, 0, 0.0 };
+    double len = x - r->at;
+    int np = (int)ceil(len * fmax((delta + mu) / PANEL_PHASE, 1.0 / PANEL_MAX));
+    for (int p = 0; p < np; p++) {
+        double a = r->at + len * p / np, b = r->at + len * (p + 1) / np;
+        double mid = 0.5 * (a + b), h = 0.5 * (b - a);
+        for (int i = 0; i < PANEL_GL; i++) {
+            double s = mid + h * gx[i], j0, j1;
+            dt_bessel_j01(mu * s, &j0, &j1);
+            double complex e = h * gw[i] * dt_cis(-delta * s) * j0;
+            r->F += e;
+            r->G += s * e;
+        }
     }
-    *F = f;
-    *G = g;
+    r->at = x;
 }
 
-static void plate_dp(double B, double k, double delta, double mu, double x,
-                     const gsl_integration_glfixed_table *t, double complex dp[2])
+dt_status dt_plate_pressure(double mach, double k, int n, const double *x, double complex *dp0,
+                            double complex *dp1)
 {
-    double complex F, G;
-    kernel_integrals(delta, mu, x, t, &F, &G);
-    double complex Fp = cexp(-I * delta * x) * gsl_sf_bessel_J0(mu * x);
-    dp[0] = -(2.0 / B) * (I * k * F + Fp);
-    dp[1] = -(2.0 / B) * (I * k * ((x - 0.5) * F - G) + F - 0.5 * Fp);
-}
-
-dt_status dt_plate_pressure(double mach, double k, int j, int n, const double *x,
-                            double complex *dp)
-{
-    if (!(mach > 1.0) || !(k > 0.0) || j < 0 || j > 1)
+    if (!(mach > 1.0) || !(k > 0.0))
         return DT_EINVAL;
-    gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(PLATE_GL);
-    if (!t)
-        return DT_ENOMEM;
+    double gx[PANEL_GL], gw[PANEL_GL];
+    dt_gauss_legendre(PANEL_GL, gx, gw);
     double B2 = mach * mach - 1.0, B = sqrt(B2);
     double delta = k * mach * mach / B2, mu = k * mach / B2;
+    running r = { 0, 0, 0.0 };
     for (int i = 0; i < n; i++) {
-        double complex d[2];
-        plate_dp(B, k, delta, mu, x[i], t, d);
-        dp[i] = d[j];
+        advance(delta, mu, gx, gw, &r, x[i]);
+        double j0, j1;
+        dt_bessel_j01(mu * x[i], &j0, &j1);
+        double complex Fp = dt_cis(-delta * x[i]) * j0;
+        dp0[i] = -(2.0 / B) * (I * k * r.F + Fp);
+        dp1[i] = -(2.0 / B) * (I * k * ((x[i] - 0.5) * r.F - r.G) + r.F - 0.5 * Fp);
     }
-    gsl_integration_glfixed_table_free(t);
     return DT_OK;
 }
 
@@ -63,20 +73,26 @@ dt_status dt_plate_loads(double mach, double k, dt_blade_loads *out)
     gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(PLATE_GL);
     if (!t)
         return DT_ENOMEM;
-    double B2 = mach * mach - 1.0, B = sqrt(B2);
-    double delta = k * mach * mach / B2, mu = k * mach / B2;
-    double complex L[2] = { 0, 0 }, X[2] = { 0, 0 };
-    for (size_t i = 0; i < t->n; i++) {
-        double x, w;
-        gsl_integration_glfixed_point(0.0, 1.0, i, &x, &w, t);
-        double complex d[2];
-        plate_dp(B, k, delta, mu, x, t, d);
-        for (int j = 0; j < 2; j++) {
-            L[j] += w * d[j];
-            X[j] += w * x * d[j];
+    double x[PLATE_GL], w[PLATE_GL];
+    for (int i = 0; i < PLATE_GL; i++)
+        gsl_integration_glfixed_point(0.0, 1.0, i, &x[i], &w[i], t);
+    gsl_integration_glfixed_table_free(t);
+    double complex d0[PLATE_GL], d1[PLATE_GL];
+    if (x[0] > x[1]) {   /* the running integrals want ascending points */
+        for (int i = 0; i < PLATE_GL / 2; i++) {
+            double tx = x[i], tw = w[i];
+            x[i] = x[PLATE_GL - 1 - i], w[i] = w[PLATE_GL - 1 - i];
+            x[PLATE_GL - 1 - i] = tx, w[PLATE_GL - 1 - i] = tw;
         }
     }
-    gsl_integration_glfixed_table_free(t);
+    dt_plate_pressure(mach, k, PLATE_GL, x, d0, d1);
+    double complex L[2] = { 0, 0 }, X[2] = { 0, 0 };
+    for (int i = 0; i < PLATE_GL; i++) {
+        L[0] += w[i] * d0[i];
+        X[0] += w[i] * x[i] * d0[i];
+        L[1] += w[i] * d1[i];
+        X[1] += w[i] * x[i] * d1[i];
+    }
     *out = (dt_blade_loads){ 0 };
     out->per = 1;
     out->k = k;

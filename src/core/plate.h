@@ -13,9 +13,10 @@
  * (per = 1, only [0][0] filled).  Returns DT_OK or DT_EINVAL. */
 dt_status dt_plate_loads(double mach, double k, dt_blade_loads *out);
 
-/* Pressure jump dp(x) of the isolated plate for basis upwash j (0: w = 1,
- * 1: w = x - 1/2) at the n chord points x[] (0 <= x <= 1). */
-dt_status dt_plate_pressure(double mach, double k, int j, int n, const double *x,
-                            double complex *dp);
+/* Pressure jumps dp0(x), dp1(x) of the isolated plate for the basis upwashes
+ * w = 1 and w = x - 1/2 at the n chord points x[] (0 <= x <= 1; fastest when
+ * ascending, as chord grids are).  Returns DT_OK or DT_EINVAL. */
+dt_status dt_plate_pressure(double mach, double k, int n, const double *x, double complex *dp0,
+                            double complex *dp1);
 
 #endif

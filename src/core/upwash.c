@@ -25,13 +25,13 @@
 double complex dt_upwash_cone(const dt_kg *g, double Y)
 {
     double a = g->k - g->delta;
-    return cexp(-I * g->delta * Y) * (-0.5 * g->mu * g->mu * Y - I * a);
+    return dt_cis(-g->delta * Y) * (-0.5 * g->mu * g->mu * Y - I * a);
 }
 
 double complex dt_upwash_convected(const dt_kg *g, double X0, double Y)
 {
     double B = g->B;
-    return cexp(-I * g->k * X0) * (g->k / B) * exp(-g->k * Y / B);
+    return dt_cis(-g->k * X0) * (g->k / B) * exp(-g->k * Y / B);
 }
 
 /* 10-point Gauss–Legendre on [-1, 1], nodes >= 0 (symmetric). */
@@ -132,14 +132,14 @@ void dt_upwash_far_halves(const dt_kg *g, double X0, double Y, double complex ha
     double rho = sqrt((X0 - Y) * (X0 + Y)), c = X0 / rho, s = Y / rho;
     double a = g->k - g->delta, Z = g->mu * rho, scale;
     double chi = h1_ray(g, c, s, convected, &scale);
-    double complex pre = cexp(I * (a - g->k) * X0) / (2.0 * M_PI);
+    double complex pre = dt_cis((a - g->k) * X0) / (2.0 * M_PI);
     for (int h = 0; h < 2; h++) {
         int sign = h ? -1 : 1;
         double ch = h ? M_PI / 2 : chi, h0 = h ? 0.25 : fmin(0.25, 0.25 * scale);
-        path p = { a, g->mu, c, s, sign, cexp(I * sign * ch) };
+        path p = { a, g->mu, c, s, sign, dt_cis(sign * ch) };
         point_ctx q = { Z, sign, p.ray };
         double vmax = sqrt(30.0 / (Z * sin(ch)));
-        half[h] = pre * cexp(I * sign * Z) * graded_integral(&p, point_weight, &q, h0, vmax);
+        half[h] = pre * dt_cis(sign * Z) * graded_integral(&p, point_weight, &q, h0, vmax);
     }
 }
 
@@ -187,7 +187,7 @@ static dt_status ray_setup(const dt_kg *g, double P, double stagger, double b, i
     for (int h = 0; h < 2; h++) {
         int sign = h ? -1 : 1;
         double ch = h ? M_PI / 2 : chi;
-        r->p[h] = (path){ a, g->mu, r->c, r->s, sign, cexp(I * sign * ch) };
+        r->p[h] = (path){ a, g->mu, r->c, r->s, sign, dt_cis(sign * ch) };
         r->theta[h] = sign * g->mu * r->T - g->delta * P * sn;
         r->lam[h] = g->mu * r->T * sin(ch);
         r->h0[h] = h ? 0.25 : fmin(0.25, 0.25 * r->scale);
@@ -283,7 +283,7 @@ dt_status dt_upwash_tail_sum(const dt_upwash_tail *t, double phase, double compl
         if (sqrt(d / t->lam[h]) < t->wmin[h])   /* too near a resonance for the fixed rule */
             return dt_upwash_lattice(&t->g, t->P, t->stagger, t->b, t->N0, phase, sum);
     }
-    double complex e = cexp(-I * phase), eN = cexp(-I * t->N0 * phase);
+    double complex e = dt_cis(-phase), eN = dt_cis(-t->N0 * phase);
     *sum = 0;
     for (int h = 0; h < 2; h++) {
         double complex acc = 0;
