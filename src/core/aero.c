@@ -55,6 +55,7 @@ typedef struct {
     double theta[2];        /* far-field phase per unit nu, for H1 (+) and H2 (-) */
     int nu;                 /* Chebyshev points in chord separation u */
     double u[MAXU], ubary[MAXU];
+    double *dct;            /* [nu][nu]: cos(j th_l), the points' cosine transform */
     double complex *coef[2];   /* [nu][nterms] expansion coefficients in 1/nu */
     int nterms;             /* terms of that expansion (tail_terms, more near the cone) */
     double hmax;            /* panel length for integrals of the far kernel along the chord */
@@ -68,6 +69,7 @@ typedef struct {
     dt_chord_grid ig;       /* inner grid of the regular-part quadrature */
     double complex *W;      /* g.n x ig.n product-integration weights of K0 */
     double complex *k0;     /* K0(x_i) at the collocation nodes: carries the LE upwash */
+    double complex *eg, *eig;   /* e^{i delta x} at the nodes of g and of ig */
     double complex *fiso[2];
 } blade_op;
 
@@ -110,6 +112,8 @@ static void kstate_free(kstate *s)
         dt_grid_free(&b->ig);
         free(b->W);
         free(b->k0);
+        free(b->eg);
+        free(b->eig);
         free(b->fiso[0]);
         free(b->fiso[1]);
         for (int q = 0; q < s->K; q++) {
@@ -124,6 +128,7 @@ static void kstate_free(kstate *s)
             free(p->coef[1]);
             dt_upwash_tail_free(&p->ut);
             free(p->lw);
+            free(p->dct);
         }
     }
     free(s->M);
@@ -271,19 +276,6 @@ static void add_values_row(const dt_chord_grid *g, const qpoint *q, int n,
     }
 }
 
-/* Add to row[] (length g->n) the weights of int_lo^hi f(t) dp(t) dt for a grid
- * function dp, with f supplied at the quadrature points by kernel(). */
-static void add_integral_row(const dt_chord_grid *g, double lo, double hi, kernel_fn f,
-                             const void *ctx, double complex scale, double complex *row)
-{
-    qpoint q[g->n];            /* quad_points writes at most g->n */
-    double complex v[g->n];
-    int n = quad_points(g, lo, hi, q);
-    for (int i = 0; i < n; i++)
-        v[i] = f(ctx, q[i].t);
-    add_values_row(g, q, n, v, scale, row);
-}
-
 /* int_t0^t1 e^{-ikt} f(t) dt by 5-point Gauss on panels no longer than hmax
  * (f smooth: the regular kernel, or the far-field lattice sum; the callers
  * integrate between neighbouring quadrature points of a chord grid, so the
@@ -318,22 +310,43 @@ static void add_point_row(const dt_chord_grid *g, double y, double complex scale
         row[first + j] += scale * wt[j];
 }
 
-typedef struct { const dt_kg *kg; double Y, shift; } kctx;
+/* The three kernels of the image operators as e^{-i delta s} amp(s) (kernels.h). */
+typedef enum { KERNEL_K0, KERNEL_B, KERNEL_R } kernel_kind;
 
-static double complex f_k0(const void *c, double t)
+static double kernel_amp(const dt_kg *kg, kernel_kind kind, double Y, double s)
 {
-    const kctx *k = c;
-    return dt_kernel_k0(k->kg, k->shift - t);
+    switch (kind) {
+    case KERNEL_K0: return dt_kernel_k0_amp(kg, s);
+    case KERNEL_B: return dt_kernel_b_amp(kg, Y, s);
+    default: return dt_kernel_r_amp(kg, Y, s);
+    }
 }
-static double complex f_b(const void *c, double t)
+
+/* e^{i delta x} at the nodes of a grid: the source half of every kernel phase. */
+static double complex *node_phases(const dt_chord_grid *g, double delta)
 {
-    const kctx *k = c;
-    return dt_kernel_b(k->kg, k->Y, k->shift - t);
+    double complex *e = malloc(sizeof *e * (g->n > 0 ? g->n : 1));
+    for (int i = 0; e && i < g->n; i++)
+        e[i] = dt_cis(delta * g->x[i]);
+    return e;
 }
-static double complex f_r(const void *c, double t)
+
+/* Add to row[] (length g->n) the weights of int_lo^hi K(shift - t) dp(t) dt.
+ * The kernel's phase splits, e^{-i delta (shift - t)} = e^{-i delta shift}
+ * e^{i delta t}, and the second factor at the grid nodes is eg[]: each point
+ * then costs one real amplitude. */
+static void add_kernel_row(const dt_chord_grid *g, const double complex *eg, double lo, double hi,
+                           const dt_kg *kg, kernel_kind kind, double Y, double shift,
+                           double complex scale, double complex *row)
 {
-    const kctx *k = c;
-    return dt_kernel_r(k->kg, k->Y, k->shift - t);
+    qpoint q[g->n];            /* quad_points writes at most g->n */
+    double complex v[g->n];
+    int n = quad_points(g, lo, hi, q);
+    for (int i = 0; i < n; i++) {
+        double complex e = q[i].node >= 0 ? eg[q[i].node] : dt_cis(kg->delta * q[i].t);
+        v[i] = kernel_amp(kg, kind, Y, shift - q[i].t) * e;
+    }
+    add_values_row(g, q, n, v, scale * dt_cis(-kg->delta * shift), row);
 }
 
 /* ---- per-k set-up --------------------------------------------------------- */
@@ -417,8 +430,8 @@ static int build_w(kstate *s, int r)
     if (!b->W)
         return -1;
     for (int i = 0; i < n; i++) {
-        kctx c = { &s->kg, 0.0, b->g.x[i] };
-        add_integral_row(&b->ig, 0.0, b->g.x[i], f_k0, &c, 1.0, b->W + (size_t)i * ni);
+        add_kernel_row(&b->ig, b->eig, 0.0, b->g.x[i], &s->kg, KERNEL_K0, 0.0, b->g.x[i], 1.0,
+                       b->W + (size_t)i * ni);
     }
     return 0;
 }
@@ -475,8 +488,8 @@ static int build_image_ops(kstate *s, int r, int q)
             return -1;
         for (int k = 0; k < bt->ig.n; k++) {
             double t = bt->ig.x[k];
-            kctx c = { &s->kg, im->Y, t - im->sx };
-            add_integral_row(&bs->g, 0.0, t - im->sigma, f_r, &c, 1.0, im->Q + (size_t)k * ns);
+            add_kernel_row(&bs->g, bs->eg, 0.0, t - im->sigma, &s->kg, KERNEL_R, im->Y, t - im->sx,
+                           1.0, im->Q + (size_t)k * ns);
         }
         if (im->sigma > -1.0 && im->sigma < 1.0) {
             im->A = calloc((size_t)bt->g.n * ns, sizeof *im->A);
@@ -487,8 +500,8 @@ static int build_image_ops(kstate *s, int r, int q)
                 double x = bt->g.x[k];
                 double complex *row = im->A + (size_t)k * ns;
                 add_point_row(&bs->g, x - im->sigma, e, row);
-                kctx c = { &s->kg, im->Y, x - im->sigma };
-                add_integral_row(&bs->g, -im->sigma, x - im->sigma, f_b, &c, e, row);
+                add_kernel_row(&bs->g, bs->eg, -im->sigma, x - im->sigma, &s->kg, KERNEL_B, im->Y,
+                               x - im->sigma, e, row);
             }
         }
         if (im->dc < 0.0 && build_upwash_row(s, q, im))
@@ -497,31 +510,49 @@ static int build_image_ops(kstate *s, int r, int q)
     return 0;
 }
 
-/* Solve a small complex Vandermonde system sum_j c_j t_i^j = f_i (n <= MAXTAIL). */
-static void vandermonde(int n, const double *t, const double complex *f, double complex *c)
+/* The real Vandermonde matrix V[i][j] = t_i^j (n <= MAXTAIL) factored as
+ * P V = L U by partial pivoting: the fit below solves one system per
+ * (Chebyshev point, Hankel half) with the same matrix, so it is factored once
+ * (an explicit inverse would lose digits: V's condition grows fast with n). */
+typedef struct { int n, perm[MAXTAIL]; double lu[MAXTAIL][MAXTAIL]; } vandermonde_lu;
+
+static void vandermonde_factor(int n, const double *t, vandermonde_lu *f)
 {
-    double complex A[MAXTAIL][MAXTAIL + 1];
+    f->n = n;
     for (int i = 0; i < n; i++) {
         double p = 1.0;
-        for (int j = 0; j < n; j++) { A[i][j] = p; p *= t[i]; }
-        A[i][n] = f[i];
+        f->perm[i] = i;
+        for (int j = 0; j < n; j++) { f->lu[i][j] = p; p *= t[i]; }
     }
     for (int col = 0; col < n; col++) {
         int piv = col;
         for (int i = col + 1; i < n; i++)
-            if (cabs(A[i][col]) > cabs(A[piv][col])) piv = i;
-        for (int j = 0; j <= n; j++) {
-            double complex tmp = A[col][j]; A[col][j] = A[piv][j]; A[piv][j] = tmp;
+            if (fabs(f->lu[i][col]) > fabs(f->lu[piv][col])) piv = i;
+        for (int j = 0; j < n; j++) {
+            double tmp = f->lu[col][j]; f->lu[col][j] = f->lu[piv][j]; f->lu[piv][j] = tmp;
         }
+        int tp = f->perm[col]; f->perm[col] = f->perm[piv]; f->perm[piv] = tp;
         for (int i = col + 1; i < n; i++) {
-            double complex f2 = A[i][col] / A[col][col];
-            for (int j = col; j <= n; j++) A[i][j] -= f2 * A[col][j];
+            double m = f->lu[i][col] / f->lu[col][col];
+            f->lu[i][col] = m;
+            for (int j = col + 1; j < n; j++) f->lu[i][j] -= m * f->lu[col][j];
         }
     }
+}
+
+static void vandermonde_solve(const vandermonde_lu *f, const double complex *rhs, double complex *c)
+{
+    int n = f->n;
+    double complex y[MAXTAIL];
+    for (int i = 0; i < n; i++) {
+        double complex v = rhs[f->perm[i]];
+        for (int j = 0; j < i; j++) v -= f->lu[i][j] * y[j];
+        y[i] = v;
+    }
     for (int i = n - 1; i >= 0; i--) {
-        double complex v = A[i][n];
-        for (int j = i + 1; j < n; j++) v -= A[i][j] * c[j];
-        c[i] = v / A[i][i];
+        double complex v = y[i];
+        for (int j = i + 1; j < n; j++) v -= f->lu[i][j] * c[j];
+        c[i] = v / f->lu[i][i];
     }
 }
 
@@ -547,6 +578,11 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
         p->u[l] = cos(th);
         p->ubary[l] = (l % 2 ? -1.0 : 1.0) * sin(th);
     }
+    if (!(p->dct = malloc(sizeof(double) * nu * nu)))
+        return -1;
+    for (int j = 0; j < nu; j++)
+        for (int l = 0; l < nu; l++)
+            p->dct[j * nu + l] = cos(j * M_PI * (l + 0.5) / nu);
     /* The fit in tau = nu0/nu on [0, 1] meets the kernel's singularity (the
      * source chord reaching the Mach line) at tau = m, the margin in chords
      * by which the first far image lies inside the cone; its error falls
@@ -567,6 +603,8 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
         if (!p->coef[sgn])
             return -1;
     }
+    vandermonde_lu vlu;
+    vandermonde_factor(nt, tau, &vlu);
     for (int l = 0; l < nu; l++)
         for (int sgn = 0; sgn < 2; sgn++) {
             double complex f[MAXTAIL], c[MAXTAIL];
@@ -577,7 +615,7 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
                 double complex R = dt_kernel_r_half(g, Y, sarg, sgn ? -1 : 1);
                 f[i] = R * dt_cis(-p->theta[sgn] * v) * sqrt(v);
             }
-            vandermonde(nt, tau, f, c);
+            vandermonde_solve(&vlu, f, c);
             double sc = 1.0;
             for (int j = 0; j < nt; j++) {      /* coefficients of (1/nu)^j */
                 p->coef[sgn][l * nt + j] = c[j] * sc;
@@ -621,9 +659,11 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
             st = sg;
             goto fail;
         }
+        blade_op *b = &s->bl[r];
+        if (!(b->eg = node_phases(&b->g, s->kg.delta)) || !(b->eig = node_phases(&b->ig, s->kg.delta)))
+            goto fail;
         if (build_w(s, r))
             goto fail;
-        blade_op *b = &s->bl[r];
         b->k0 = malloc(sizeof(double complex) * b->g.n);
         if (!b->k0)
             goto fail;
@@ -731,27 +771,39 @@ static int build_far_weights(kstate *s, int r, int q)
     return 0;
 }
 
-static double complex cheb_eval(const pair_op *p, const double complex *T, double u)
+/* The Chebyshev coefficients of the interpolant through T at the points u_l
+ * (first kind, so a cosine transform: c_j = (2/n) sum_l T_l cos(j th_l)), and
+ * its value by Clenshaw's recurrence — the same polynomial as barycentric
+ * interpolation, without a division per point. */
+static void cheb_coefs(const pair_op *p, const double complex *T, double complex *c)
 {
-    double complex num = 0;
-    double den = 0;
-    for (int l = 0; l < p->nu; l++) {
-        double d = u - p->u[l];
-        if (fabs(d) < 1e-14)
-            return T[l];
-        double w = p->ubary[l] / d;
-        num += w * T[l];
-        den += w;
+    int n = p->nu;
+    for (int j = 0; j < n; j++) {
+        double complex acc = 0;
+        const double *cs = p->dct + (size_t)j * n;
+        for (int l = 0; l < n; l++)
+            acc += cs[l] * T[l];
+        c[j] = (j ? 2.0 : 1.0) / n * acc;
     }
-    return num / den;
 }
 
-typedef struct { const pair_op *p; const double complex *T; } tctx;
+static double complex cheb_eval(const pair_op *p, const double complex *c, double u)
+{
+    double complex b0 = 0, b1 = 0;
+    for (int j = p->nu - 1; j >= 1; j--) {
+        double complex b2 = b1;
+        b1 = b0;
+        b0 = 2.0 * u * b1 - b2 + c[j];
+    }
+    return u * b0 - b1 + c[0];
+}
+
+typedef struct { const pair_op *p; const double complex *Tc; } tctx;   /* Tc: T's Chebyshev coefficients */
 
 static double complex f_tail_le(const void *ctx, double t)
 {
     const tctx *c = ctx;
-    return cheb_eval(c->p, c->T, -t);   /* target point 0, source point t */
+    return cheb_eval(c->p, c->Tc, -t);   /* target point 0, source point t */
 }
 
 /* cvec[j]: the weights of sum_n e^{i m phase} C_n over the near images below
@@ -759,11 +811,11 @@ static double complex f_tail_le(const void *ctx, double t)
  * cf0 at the source LE by dc/dx' = ik c - T(-x'):
  *   c_far(x') = e^{ikx'} [ cf0 - int_0^{x'} e^{-ikt} T(-t) dt ]. */
 static void le_upwash_vector(const kstate *s, const pair_op *p, const blade_op *bs,
-                             double phase, const double complex *T, double complex cf0,
+                             double phase, const double complex *Tc, double complex cf0,
                              double complex *cvec)
 {
     int ns = bs->g.n;
-    tctx c = { p, T };
+    tctx c = { p, Tc };
     double complex J = 0;
     double xprev = 0.0;
     for (int j = 0; j < ns; j++) {
@@ -796,7 +848,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             const blade_op *bs = &s->bl[q];
             int ns = bs->g.n;
             double complex *Qs = calloc((size_t)ni * ns, sizeof *Qs);
-            double complex T[MAXU];
+            double complex T[MAXU], Tc[MAXU];
             if (!Qs)
                 return DT_ENOMEM;
             double complex cf0;
@@ -805,6 +857,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 free(Qs);
                 return st;
             }
+            cheb_coefs(p, T, Tc);
             /* A k that serves one phase interpolates T directly; one that
              * serves several (a rotor scan) prepares the weights once. */
             if (!p->lw && s->nsolves > 0 && build_far_weights(s, r, q)) {
@@ -823,7 +876,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 for (int k = 0; k < ni; k++)
                     for (int j = 0; j < ns; j++)
                         Qs[(size_t)k * ns + j] =
-                            bs->g.w[j] * cheb_eval(p, T, bt->ig.x[k] - bs->g.x[j]);
+                            bs->g.w[j] * cheb_eval(p, Tc, bt->ig.x[k] - bs->g.x[j]);
             }
             for (int i = 0; i < p->nnear; i++) {
                 const image_op *im = &p->near[i];
@@ -857,7 +910,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             /* The LE upwash of every blade below: block += K0(x) (x) cvec.
              * Qs's first row is reused as the vector. */
             double complex *cvec = Qs;
-            le_upwash_vector(s, p, bs, phase, T, cf0, cvec);
+            le_upwash_vector(s, p, bs, phase, Tc, cf0, cvec);
             for (int row = 0; row < nt; row++) {
                 double complex k0 = bt->k0[row];
                 for (int j = 0; j < ns; j++)

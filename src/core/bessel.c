@@ -12,7 +12,7 @@ enum { NPIECE = 32, DEG = 9, NB = 16 };
 static const double XA = 8.0;
 static const double PIECES_PER_UNIT = NPIECE / 8.0;
 
-enum { F_J0, F_J1X, F_G0, F_G1, NFUN };   /* J0, J1/x, g0, g1 (bessel.h) */
+enum { F_J0, F_J1X, F_J2X2, F_G0, F_G1, NFUN };   /* J0, J1/x, J2/x^2, g0, g1 (bessel.h) */
 static double poly[NPIECE][NFUN][DEG + 1];  /* monomial coefficients in u */
 static double cp[2][NB], cq[2][NB];         /* region B, in t = 16/x - 1 */
 static pthread_once_t fitted = PTHREAD_ONCE_INIT;
@@ -79,6 +79,7 @@ static void exact_a(double x, double f[NFUN])
     double j0 = gsl_sf_bessel_J0(x), j1 = gsl_sf_bessel_J1(x), l = M_2_PI * log(0.5 * x);
     f[F_J0] = j0;
     f[F_J1X] = j1 / x;
+    f[F_J2X2] = gsl_sf_bessel_Jn(2, x) / (x * x);
     f[F_G0] = gsl_sf_bessel_Y0(x) - l * j0;
     f[F_G1] = gsl_sf_bessel_Y1(x) - l * j1 + M_2_PI / x;
 }
@@ -170,6 +171,22 @@ double dt_bessel_j1x(double x)
     double j0, j1;
     dt_bessel_j01(x, &j0, &j1);
     return j1 / x;
+}
+
+void dt_bessel_j12s(double x, double *j1x, double *j2x2)
+{
+    pthread_once(&fitted, fit_all);
+    if (x <= XA) {
+        double u;
+        const double *m = piece(x, &u);
+        *j1x = horner(m + F_J1X * (DEG + 1), u);
+        *j2x2 = horner(m + F_J2X2 * (DEG + 1), u);
+        return;
+    }
+    double j0, j1;
+    dt_bessel_j01(x, &j0, &j1);   /* J2 = 2 J1/x - J0: no cancellation past x = 8 */
+    *j1x = j1 / x;
+    *j2x2 = (2.0 * *j1x - j0) / (x * x);
 }
 
 void dt_bessel_jy01(double x, double *j0, double *j1, double *y0, double *y1)

@@ -3,7 +3,8 @@
  * The kernels evaluate Bessel functions some 10^4 times per reduced
  * frequency, and GSL's general-purpose routines were half of that time.  Here:
  *   0 <= x <= 8:  piecewise polynomials on 32 pieces of width 1/4, degree 9
- *                 in the local variable (Horner), for J0, J1 and for the
+ *                 in the local variable (Horner), for J0, J1/x, J2/x^2 (all
+ *                 entire, so no cancellation as x -> 0) and for the
  *                 smooth parts of Y0, Y1 left after their logarithm and pole:
  *                   Y0 = (2/pi) ln(x/2) J0 + g0(x),
  *                   Y1 = (2/pi) ln(x/2) J1 - 2/(pi x) + g1(x),
@@ -26,6 +27,10 @@ void dt_bessel_j01(double x, double *j0, double *j1);
 
 /* J1(x)/x, entire (1/2 at x = 0), for x >= 0. */
 double dt_bessel_j1x(double x);
+
+/* J1(x)/x and J2(x)/x^2 (1/2 and 1/8 at x = 0), for x >= 0: the regular
+ * cascade kernel's two terms. */
+void dt_bessel_j12s(double x, double *j1x, double *j2x2);
 
 /* J0, J1, Y0, Y1 at x > 0. */
 void dt_bessel_jy01(double x, double *j0, double *j1, double *y0, double *y1);

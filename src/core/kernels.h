@@ -30,6 +30,12 @@ static inline double complex dt_cis(double t)
     return CMPLX(cos(t), sin(t));
 }
 
+/* Each kernel is e^{-i delta s} times a real amplitude (the _amp functions);
+ * a caller that sums a kernel over many s splits that phase. */
+double dt_kernel_k0_amp(const dt_kg *g, double s);
+double dt_kernel_b_amp(const dt_kg *g, double Y, double s);
+double dt_kernel_r_amp(const dt_kg *g, double Y, double s);   /* 0 for s <= Y */
+
 double complex dt_kernel_k0(const dt_kg *g, double s);
 double complex dt_kernel_b(const dt_kg *g, double Y, double s);
 /* Regular kernel, s > Y >= 0 (0 returned for s <= Y). */
