@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "../tests/table1.h"
 
@@ -135,12 +136,23 @@ int main(int argc, char **argv)
     dt_flutter_opts_default(&o);
     if (argc > 1 && !strcmp(argv[1], "rotor"))
         return measure_rotor(&o, 0.0) || measure_rotor(&o, 0.1);
-    if (measure(&o, "the default krange; target <= 2 s"))
-        return 1;
-    /* examples/table1.dt searches up to 2.5, where every entry has its k_f */
-    o.khi = 2.5;
-    if (measure(&o, "as examples/table1.dt"))
-        return 1;
+    /* one thread, then every core (the results are the same: tests/test_table1) */
+    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+    char what[200];
+    for (int pass = 0; pass < (ncpu > 1 ? 2 : 1); pass++) {
+        o.threads = pass ? (int)ncpu : 1;
+        o.khi = 2.0;
+        snprintf(what, sizeof what, "the default krange, %d thread%s; target <= %s", o.threads,
+                 o.threads > 1 ? "s" : "", o.threads > 1 ? "1 s" : "2 s");
+        if (measure(&o, what))
+            return 1;
+        /* examples/table1.dt searches up to 2.5, where every entry has its k_f */
+        o.khi = 2.5;
+        snprintf(what, sizeof what, "as examples/table1.dt, %d thread%s", o.threads,
+                 o.threads > 1 ? "s" : "");
+        if (measure(&o, what))
+            return 1;
+    }
     dt_flutter_opts_default(&o);
     return measure_rotor(&o, 0.0) || measure_rotor(&o, 0.1);
 }

@@ -20,7 +20,7 @@
 #include "core/aerocache.h"
 #include "core/flutter.h"
 
-enum { T1_PARTS = 4, T1_MAXROWS = 11, T1_ROWS = 40 };
+enum { T1_PARTS = 4, T1_MAXROWS = 11, T1_ROWS = 40, DT_T1_MAXWORKERS = 16 };
 
 typedef struct {
     double xalpha, eps;
@@ -60,28 +60,43 @@ static inline dt_flutter_problem t1_problem(const t1_part *pt, dt_aerocache *c)
 
 /* Run the whole table: a fresh solver (resolution res, NULL = defaults) and
  * cache for each eps, shared by both x_alpha (the loads do not depend on the
- * structure); the search options o (NULL = defaults).  Returns DT_OK or the
- * first failure. */
+ * structure); the search options o (NULL = defaults).  With o->threads > 1
+ * each worker gets a solver of its own in front of the one cache
+ * (aerocache.h's workers).  Returns DT_OK or the first failure. */
 static inline dt_status t1_run(const dt_aero_resolution *res, const dt_flutter_opts *o,
                                t1_result *out)
 {
     memset(out, 0, sizeof *out);
+    int nw = o && o->threads > 1 ? o->threads : 1;
+    if (nw > DT_T1_MAXWORKERS)
+        nw = DT_T1_MAXWORKERS;
     dt_status st = DT_OK;
     for (int e = 0; e < 2 && st == DT_OK; e++) {
         dt_cascade c = dt_cascade_b();
         c.detuning = e ? 0.1 : 0.0;
-        dt_aero *a = NULL;
+        dt_aero *a[DT_T1_MAXWORKERS] = { NULL };
+        dt_aerocache_worker wk[DT_T1_MAXWORKERS];
+        void *more[DT_T1_MAXWORKERS];
         dt_aerocache *cache = dt_aerocache_new(0);
         if (!cache)
             return DT_ENOMEM;
-        st = dt_aero_new(&c, res, &a);
+        for (int w = 0; w < nw && st == DT_OK; w++) {
+            st = dt_aero_new(&c, res, &a[w]);
+            wk[w] = (dt_aerocache_worker){ cache, a[w] };
+            if (w > 0)
+                more[w - 1] = &wk[w];
+        }
         if (st == DT_OK)
-            st = dt_aerocache_bind(cache, dt_aero_provider, a, NULL, 0);
+            st = dt_aerocache_bind(cache, dt_aero_provider, a[0], NULL, 0);
         for (int i = 0; i < T1_PARTS && st == DT_OK; i++) {
             const t1_part *pt = &t1_parts[i];
             if (pt->eps != c.detuning)
                 continue;
             dt_flutter_problem p = t1_problem(pt, cache);
+            p.loads = dt_aerocache_worker_loads;
+            p.loads_ctx = &wk[0];
+            p.loads_ctx_more = more;
+            p.nmore = nw - 1;
             st = dt_flutter_sweep_ratio(&p, o, NULL, pt->n, pt->ratio, out->row[i], NULL);
             for (int j = 0; j < pt->n && st == DT_OK; j++)
                 out->phase_evals += out->row[i][j].coupled.evaluations;
@@ -92,7 +107,8 @@ static inline dt_status t1_run(const dt_aero_resolution *res, const dt_flutter_o
         dt_aerocache_get_stats(cache, &cs);
         out->aero_calls += (long)cs.misses;
         dt_aerocache_free(cache);
-        dt_aero_free(a);
+        for (int w = 0; w < nw; w++)
+            dt_aero_free(a[w]);
     }
     return st;
 }

@@ -29,8 +29,10 @@ libdetunecore_la_SOURCES = \
 	structure.c \
 	aerocache.h \
 	aerocache.c \
+	parallel.h \
+	parallel.c \
 	flutter.h \
 	flutter.c
 
 libdetunecore_la_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS)
-libdetunecore_la_LIBADD = $(LAPACKE_LIBS) $(GSL_LIBS) -lm
+libdetunecore_la_LIBADD = $(LAPACKE_LIBS) $(GSL_LIBS) -lm -lpthread

@@ -4,6 +4,7 @@
  * the policy. */
 #include "aerocache.h"
 
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +25,7 @@ struct dt_aerocache {
     unsigned char key[DT_AEROCACHE_KEYMAX];
     size_t keylen;
     dt_aerocache_stats stats;
+    pthread_mutex_t lock;   /* workers (dt_aerocache_worker) share the cache */
 };
 
 static uint64_t bits(double x)
@@ -66,6 +68,12 @@ dt_aerocache *dt_aerocache_new(size_t max_entries)
         free(c);
         return NULL;
     }
+    if (pthread_mutex_init(&c->lock, NULL) != 0) {
+        free(c->slots);
+        free(c->entry);
+        free(c);
+        return NULL;
+    }
     c->nslots = n;
     c->capacity = max_entries;
     c->stats.capacity = max_entries;
@@ -76,6 +84,7 @@ void dt_aerocache_free(dt_aerocache *c)
 {
     if (!c)
         return;
+    pthread_mutex_destroy(&c->lock);
     free(c->slots);
     free(c->entry);
     free(c);
@@ -109,13 +118,10 @@ dt_status dt_aerocache_bind(dt_aerocache *c, dt_loads_fn fn, void *ctx, const vo
     return DT_OK;
 }
 
-dt_status dt_aerocache_loads(void *ctx, double k, double phase, int per,
-                             dt_blade_loads *out)
+/* The slot of (kb, pb, per): its entry when *found, else the empty slot
+ * where it goes.  Called with the lock held. */
+static size_t probe(const dt_aerocache *c, uint64_t kb, uint64_t pb, int per, int *found)
 {
-    dt_aerocache *c = ctx;
-    if (!c || !c->fn || per < 1)
-        return DT_EINVAL;
-    uint64_t kb = bits(k), pb = bits(phase);
     size_t mask = c->nslots - 1;
     size_t i = (size_t)(mix(kb ^ mix(pb + (uint64_t)per)) & mask);
     for (;; i = (i + 1) & mask) {
@@ -123,30 +129,74 @@ dt_status dt_aerocache_loads(void *ctx, double k, double phase, int per,
             break;
         const entry *s = &c->entry[c->slots[i] - 1];
         if (s->kbits == kb && s->pbits == pb && s->per == per) {
-            c->stats.hits++;
-            *out = s->loads;
-            return DT_OK;
+            *found = 1;
+            return i;
         }
     }
+    *found = 0;
+    return i;
+}
+
+/* The cached loads, or those of fn(fctx, ...), which are then stored.  The
+ * provider runs outside the lock, so workers compute side by side; a value
+ * another worker stored meanwhile is kept (both are the same loads). */
+static dt_status cached(dt_aerocache *c, void *fctx, double k, double phase, int per,
+                        dt_blade_loads *out)
+{
+    uint64_t kb = bits(k), pb = bits(phase);
+    int found;
+    pthread_mutex_lock(&c->lock);
+    size_t i = probe(c, kb, pb, per, &found);
+    if (found) {
+        c->stats.hits++;
+        *out = c->entry[c->slots[i] - 1].loads;
+        pthread_mutex_unlock(&c->lock);
+        return DT_OK;
+    }
     c->stats.misses++;
-    dt_status st = c->fn(c->ctx, k, phase, per, out);
+    dt_loads_fn fn = c->fn;
+    pthread_mutex_unlock(&c->lock);
+    dt_status st = fn(fctx, k, phase, per, out);
     if (st != DT_OK)
         return st;
-    if (c->entries >= c->capacity) {
-        /* full: start afresh (the probe position found above is stale) */
-        dt_aerocache_clear(c);
-        c->stats.flushes++;
-        i = (size_t)(mix(kb ^ mix(pb + (uint64_t)per)) & mask);
+    pthread_mutex_lock(&c->lock);
+    i = probe(c, kb, pb, per, &found);
+    if (!found) {
+        if (c->entries >= c->capacity) {
+            /* full: start afresh (the probe position found above is stale) */
+            dt_aerocache_clear(c);
+            c->stats.flushes++;
+            i = probe(c, kb, pb, per, &found);
+        }
+        entry *s = &c->entry[c->entries];
+        c->slots[i] = (uint32_t)(c->entries + 1);
+        s->kbits = kb;
+        s->pbits = pb;
+        s->per = per;
+        s->loads = *out;
+        c->entries++;
+        c->stats.entries = c->entries;
     }
-    entry *s = &c->entry[c->entries];
-    c->slots[i] = (uint32_t)(c->entries + 1);
-    s->kbits = kb;
-    s->pbits = pb;
-    s->per = per;
-    s->loads = *out;
-    c->entries++;
-    c->stats.entries = c->entries;
+    pthread_mutex_unlock(&c->lock);
     return DT_OK;
+}
+
+dt_status dt_aerocache_loads(void *ctx, double k, double phase, int per,
+                             dt_blade_loads *out)
+{
+    dt_aerocache *c = ctx;
+    if (!c || !c->fn || per < 1)
+        return DT_EINVAL;
+    return cached(c, c->ctx, k, phase, per, out);
+}
+
+dt_status dt_aerocache_worker_loads(void *ctx, double k, double phase, int per,
+                                    dt_blade_loads *out)
+{
+    const dt_aerocache_worker *w = ctx;
+    if (!w || !w->cache || !w->cache->fn || !w->ctx || per < 1)
+        return DT_EINVAL;
+    return cached(w->cache, w->ctx, k, phase, per, out);
 }
 
 void dt_aerocache_get_stats(const dt_aerocache *c, dt_aerocache_stats *s)

@@ -52,6 +52,20 @@ dt_status dt_aerocache_bind(dt_aerocache *c, dt_loads_fn fn, void *ctx, const vo
 /* Empty the cache (the binding stays). */
 void dt_aerocache_clear(dt_aerocache *c);
 
+/* Worker threads sharing one cache (the flutter search with threads > 1):
+ * each worker's misses are computed by the bound provider function with the
+ * worker's own context ctx — a solver of the same geometry as the bound one,
+ * since a solver is used by one thread at a time.  Lookups and insertions
+ * lock the cache; the solves run side by side. */
+typedef struct {
+    dt_aerocache *cache;
+    void *ctx;
+} dt_aerocache_worker;
+
+/* The provider interface of a worker (ctx: dt_aerocache_worker *). */
+dt_status dt_aerocache_worker_loads(void *ctx, double k, double phase, int per,
+                                    dt_blade_loads *out);
+
 /* The provider interface (ctx: dt_aerocache *): the cached loads at
  * (k, phase, per), or the bound provider's, which are then stored.  Errors
  * are passed on and never cached; DT_EINVAL if the cache is unbound. */

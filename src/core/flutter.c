@@ -43,6 +43,7 @@
 
 #include "aerocache.h"
 #include "loads.h"
+#include "parallel.h"
 
 /* Offset of the two points that bracket a resonance k: close enough to stand
  * for k_res itself, far enough that a solver never sits on the double root. */
@@ -254,16 +255,32 @@ typedef struct {
     crossing *c;
 } phase_data;
 
+/* One worker's view of the search: its own provider context (p is a copy of
+ * the problem with loads_ctx swapped) and evaluation count.  Only worker 0
+ * calls the hooks; it raises *stop on an interrupt, which the others read. */
 typedef struct {
     const dt_flutter_problem *p;
     const dt_flutter_opts *o;
     const dt_flutter_hooks *h;
     long evals;
+    int worker;
+    atomic_int *stop;
 } search_ctx;
+
+static int search_interrupted(search_ctx *S)
+{
+    if (atomic_load(S->stop))
+        return 1;
+    if (S->worker == 0 && interrupted(S->h)) {
+        atomic_store(S->stop, 1);
+        return 1;
+    }
+    return 0;
+}
 
 static dt_status eval(search_ctx *S, int r, double k, sample *out)
 {
-    if (interrupted(S->h))
+    if (search_interrupted(S))
         return DT_EINTERRUPT;
     dt_mode m[4];
     int n;
@@ -985,32 +1002,113 @@ static void empty_boundary(dt_flutter_boundary *B)
     B->above = 0;
 }
 
-/* Stage 1: the base grid k by k over all phases (a solver that keeps the
- * work depending on k alone then builds it once per k), then each phase's
- * own points and its adaptive sampling. */
-static dt_status search_sample(search_ctx *S, phase_data *d, int np)
+/* The workers of one search: worker w's problem copy and context. */
+typedef struct {
+    int n;                         /* workers */
+    dt_flutter_problem p[DT_MAXTHREADS];
+    search_ctx S[DT_MAXTHREADS];
+} crew;
+
+static void crew_init(crew *c, search_ctx *S0)
 {
-    int nb = dt_flutter_base_grid(S->o, NULL, 0);
+    int n = S0->o->threads;
+    if (n > 1 + S0->p->nmore) n = 1 + S0->p->nmore;
+    if (!S0->p->loads_ctx_more || n < 1) n = 1;
+    if (n > DT_MAXTHREADS) n = DT_MAXTHREADS;
+    c->n = n;
+    for (int w = 0; w < n; w++) {
+        c->p[w] = *S0->p;
+        if (w > 0)
+            c->p[w].loads_ctx = S0->p->loads_ctx_more[w - 1];
+        c->S[w] = *S0;
+        c->S[w].p = &c->p[w];
+        c->S[w].worker = w;
+        c->S[w].evals = 0;
+    }
+}
+
+static long crew_evals(const crew *c)
+{
+    long e = 0;
+    for (int w = 0; w < c->n; w++)
+        e += c->S[w].evals;
+    return e;
+}
+
+/* A stage's items on the crew: status per item, progress from worker 0 over
+ * [f0, f0 + span], and the first failing item's status (in item order, so
+ * the answer does not depend on the thread count). */
+typedef struct {
+    crew *c;
+    phase_data *d;
+    int np, nb;
+    const double *kb;
+    sample *base;
+    dt_status *st;
+    double f0, span;
+    int nitems;
+} stage;
+
+static void stage_report(void *arg, int done)
+{
+    stage *g = arg;
+    progress(g->c->S[0].h, g->f0 + g->span * done / g->nitems);
+}
+
+static dt_status stage_run(stage *g, int n, dt_item_fn fn)
+{
+    g->nitems = n;
+    for (int i = 0; i < n; i++)
+        g->st[i] = DT_OK;
+    dt_parallel_for(g->c->n, n, fn, g, stage_report, g->c->S[0].stop);
+    for (int i = 0; i < n; i++)
+        if (g->st[i] != DT_OK)
+            return g->st[i];
+    return atomic_load(g->c->S[0].stop) ? DT_EINTERRUPT : DT_OK;
+}
+
+/* base grid point i, every phase (a solver that keeps the work depending on
+ * k alone then builds it once for the k) */
+static void base_item(void *arg, int w, int i)
+{
+    stage *g = arg;
+    dt_status st = DT_OK;
+    for (int r = 0; r < g->np && st == DT_OK; r++)
+        st = eval(&g->c->S[w], r, g->kb[i], &g->base[(size_t)r * g->nb + i]);
+    g->st[i] = st;
+}
+
+static void phase_item(void *arg, int w, int r)
+{
+    stage *g = arg;
+    g->st[r] = phase_sample(&g->c->S[w], r, g->base + (size_t)r * g->nb, g->nb, &g->d[r]);
+}
+
+/* Stage 1: the base grid k by k over all phases, then each phase's own points
+ * and its adaptive sampling. */
+static dt_status search_sample(crew *c, phase_data *d, int np)
+{
+    int nb = dt_flutter_base_grid(c->S[0].o, NULL, 0);
     double *kb = malloc((size_t)nb * sizeof *kb);
     sample *base = malloc((size_t)np * nb * sizeof *base);
-    if (!kb || !base) {
+    dt_status *sts = malloc((size_t)(nb > np ? nb : np) * sizeof *sts);
+    if (!kb || !base || !sts) {
         free(kb);
         free(base);
+        free(sts);
         return DT_ENOMEM;
     }
-    dt_flutter_base_grid(S->o, kb, nb);
-    dt_status st = DT_OK;
-    for (int i = 0; i < nb && st == DT_OK; i++) {
-        for (int r = 0; r < np && st == DT_OK; r++)
-            st = eval(S, r, kb[i], &base[(size_t)r * nb + i]);
-        progress(S->h, 0.5 * (i + 1) / nb);
-    }
-    for (int r = 0; r < np && st == DT_OK; r++) {
-        st = phase_sample(S, r, base + (size_t)r * nb, nb, &d[r]);
-        progress(S->h, 0.5 + 0.3 * (r + 1) / np);
+    dt_flutter_base_grid(c->S[0].o, kb, nb);
+    stage g = { c, d, np, nb, kb, base, sts, 0.0, 0.5, 0 };
+    dt_status st = stage_run(&g, nb, base_item);
+    if (st == DT_OK) {
+        g.f0 = 0.5;
+        g.span = 0.3;
+        st = stage_run(&g, np, phase_item);
     }
     free(kb);
     free(base);
+    free(sts);
     return st;
 }
 
@@ -1033,30 +1131,44 @@ static void search_brackets(phase_data *d, int np)
         }
 }
 
-/* Stage 3: refine (strict and smoothed share a segment's refinement). */
-static dt_status search_refine(search_ctx *S, phase_data *d, int np)
+/* Stage 3 for phase r: refine its crossings (strict and smoothed share a
+ * segment's refinement). */
+static dt_status phase_refine(search_ctx *S, int r, phase_data *q)
 {
     dt_status st = DT_OK;
-    for (int r = 0; r < np && st == DT_OK; r++) {
-        phase_data *q = &d[r];
-        for (int j = 0; j < q->nc && st == DT_OK; j++) {
-            crossing *c = &q->c[j];
-            if (!c->refine)
-                continue;
-            int shared = -1;
-            for (int m = 0; m < q->nc; m++)
-                if (m != j && q->c[m].seg == c->seg && !q->c[m].inband && q->c[m].refine == 2)
-                    shared = m;
-            if (shared >= 0) {
-                c->k = q->c[shared].k;
-                c->unstable = q->c[shared].unstable;
-            } else {
-                st = refine(S, r, q, c->seg, &c->k, &c->unstable);
-            }
-            c->refine = 2;   /* refined */
+    for (int j = 0; j < q->nc && st == DT_OK; j++) {
+        crossing *c = &q->c[j];
+        if (!c->refine)
+            continue;
+        int shared = -1;
+        for (int m = 0; m < q->nc; m++)
+            if (m != j && q->c[m].seg == c->seg && !q->c[m].inband && q->c[m].refine == 2)
+                shared = m;
+        if (shared >= 0) {
+            c->k = q->c[shared].k;
+            c->unstable = q->c[shared].unstable;
+        } else {
+            st = refine(S, r, q, c->seg, &c->k, &c->unstable);
         }
-        progress(S->h, 0.8 + 0.2 * (r + 1) / np);
+        c->refine = 2;   /* refined */
     }
+    return st;
+}
+
+static void refine_item(void *arg, int w, int r)
+{
+    stage *g = arg;
+    g->st[r] = phase_refine(&g->c->S[w], r, &g->d[r]);
+}
+
+static dt_status search_refine(crew *c, phase_data *d, int np)
+{
+    dt_status *sts = malloc((size_t)np * sizeof *sts);
+    if (!sts)
+        return DT_ENOMEM;
+    stage g = { c, d, np, 0, NULL, NULL, sts, 0.8, 0.2, 0 };
+    dt_status st = stage_run(&g, np, refine_item);
+    free(sts);
     return st;
 }
 
@@ -1079,12 +1191,21 @@ dt_status dt_flutter_search(const dt_flutter_problem *p, const dt_flutter_opts *
     phase_data *d = calloc((size_t)np, sizeof *d);
     if (!d)
         return DT_ENOMEM;
-    search_ctx S = { p, o, h, 0 };
-    st = search_sample(&S, d, np);
+    atomic_int stop = 0;
+    search_ctx S = { p, o, h, 0, 0, &stop };
+    crew *c = malloc(sizeof *c);
+    if (!c) {
+        free(d);
+        return DT_ENOMEM;
+    }
+    crew_init(c, &S);
+    st = search_sample(c, d, np);
     if (st == DT_OK) {
         search_brackets(d, np);
-        st = search_refine(&S, d, np);
+        st = search_refine(c, d, np);
     }
+    S.evals = crew_evals(c);
+    free(c);
     if (st == DT_OK)
         st = build_boundary(&S, d, np, CUR_STRICT, &out->strict);
     if (st == DT_OK)
@@ -1141,13 +1262,15 @@ dt_status dt_flutter_sweep_ratio(const dt_flutter_problem *p, const dt_flutter_o
             return DT_EINVAL;
     dt_flutter_problem q = *p;
     dt_aerocache *cache = NULL;
-    if (p->loads != dt_aerocache_loads) {
+    if (p->loads != dt_aerocache_loads && p->loads != dt_aerocache_worker_loads) {
         cache = dt_aerocache_new(0);
         if (!cache)
             return DT_ENOMEM;
         dt_aerocache_bind(cache, p->loads, p->loads_ctx, NULL, 0);
         q.loads = dt_aerocache_loads;
         q.loads_ctx = cache;
+        q.loads_ctx_more = NULL;   /* they were contexts of the unwrapped provider */
+        q.nmore = 0;
     }
     sub_progress sp = { h, 0, 0 };
     dt_flutter_hooks sh = { sub_interrupt, sub_report, &sp };

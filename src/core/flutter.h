@@ -35,6 +35,11 @@ typedef struct {
     double ea;                /* elastic axis, fraction of chord from the LE */
     dt_structure structure;   /* even and odd blade sets */
     int sdof;                 /* nonzero: SDOF torsion model */
+    void *const *loads_ctx_more;  /* with dt_flutter_opts.threads > 1: contexts of
+                                 `loads` for workers 1 .. nmore (worker 0 uses
+                                 loads_ctx), each used by one thread at a time;
+                                 NULL: the search runs on one thread */
+    int nmore;
 } dt_flutter_problem;
 
 /* How the search samples and refines. */

@@ -1,0 +1,27 @@
+/* parallel.h — independent items on worker threads, for the flutter search
+ * and its sweeps (issue: "sweeps on every core").
+ *
+ * dt_parallel_for runs fn(arg, worker, item) for item = 0 .. n-1 on up to
+ * `threads` workers; the calling thread is worker 0 and the only one that
+ * calls `report` (progress lines and interrupt hooks stay on the thread that
+ * owns the terminal).  Items are handed out in ascending order through an
+ * atomic counter.  fn must write only item's own outputs and worker's own
+ * state, so what is computed does not depend on the thread count.  When
+ * `stop` becomes nonzero no further item starts (the items already started
+ * finish).  If a thread cannot be created, the workers that run do its share. */
+#ifndef DT_PARALLEL_H
+#define DT_PARALLEL_H
+
+#include <stdatomic.h>
+
+/* Most workers any call uses (a bound for per-worker arrays). */
+enum { DT_MAXTHREADS = 64 };
+
+typedef void (*dt_item_fn)(void *arg, int worker, int item);
+
+/* report(arg, done): called by worker 0 after each item it finishes, with the
+ * count of items finished by all workers; may be NULL. */
+void dt_parallel_for(int threads, int n, dt_item_fn fn, void *arg,
+                     void (*report)(void *arg, int done), atomic_int *stop);
+
+#endif
