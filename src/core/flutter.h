@@ -152,7 +152,8 @@ dt_status dt_flutter_least_stable(const dt_flutter_problem *p, double k,
  * frequencies k[].  out[] is caller-owned with room for
  * nk * nphases * nmodes modes, laid out [ik][r][mode].  *done (may be NULL)
  * receives the number of k's completed; on DT_EINTERRUPT or an error the
- * completed k's are kept. */
+ * completed k's are kept.  With loads_ctx_more the k's are shared among
+ * 1 + nmore worker threads (the same answer as one). */
 dt_status dt_flutter_locus(const dt_flutter_problem *p, int nk, const double *k,
                            dt_mode *out, int *done, const dt_flutter_hooks *h);
 
