@@ -6,7 +6,8 @@ BENCHMARKS = \
 	bench_aero \
 	bench_flutter \
 	bench_explore \
-	bench_table1
+	bench_table1 \
+	bench_memory
 
 EXTRA_PROGRAMS = $(BENCHMARKS)
 CLEANFILES = $(BENCHMARKS)
@@ -26,6 +27,9 @@ bench_explore_LDADD = ../src/cli/libdetunecli.la ../src/core/libdetunecore.la
 
 bench_table1_SOURCES = bench_table1.c ../tests/table1.h
 bench_table1_LDADD = ../src/core/libdetunecore.la
+
+bench_memory_SOURCES = bench_memory.c ../tests/table1.h
+bench_memory_LDADD = ../src/core/libdetunecore.la
 
 bench: $(BENCHMARKS)
 	@for p in $(BENCHMARKS); do \
