@@ -592,6 +592,11 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
     int nt = a->res.tail_terms;
     if (m < 1.43)
         nt = (int)ceil(nt * log(1.43) / log(m));
+    /* Beyond k = 2 the kernel oscillates faster near that singularity and the
+     * fit needs a term more per 2 in k (at M cos(xi) 0.95, k = 8: 3.8e-5 of
+     * the largest coefficient with 12 terms, 8e-7 with 15). */
+    if (g->k > 2.0)
+        nt += (int)ceil(0.5 * (g->k - 2.0));
     if (nt > MAXTAIL) nt = MAXTAIL;
     p->nterms = nt;
     double nu0 = p->N0 + p->b;
