@@ -96,17 +96,15 @@ static const geometry geoms[] = {
 enum { NGEOM = sizeof geoms / sizeof geoms[0] };
 /* The checks the solver is known to fail (measured 2026-12-17 with the
  * corrected leading-edge term, issue 9; "G/K/CHECK", G the geometry's index):
- * k = 8 at M cos(xi) = 0.95, where the far field starts closest to the Mach
- * cone and the default resolution is at its weakest, and one cross term of
- * the detuned set at solidity 2.  They are TODO tests: a failure among them
+ * one cross term of the detuned set at solidity 2 (the chord order: 9 nodes a
+ * piece meet it).  The three at k = 8 and M cos(xi) = 0.95, where the far
+ * field starts closest to the Mach cone, hold since the far-field fit takes
+ * more terms above k = 2 (1e-5 and better).  They are TODO tests: a failure among them
  * is expected, and one that passes shows as a passing TODO (XPASS, which
  * fails make check) — the day the solver meets its claim there, the entry is
  * to be removed.  Every other failure is a real one.  (19 entries measured
  * before the fix, in 5 of them LAPACK failures, pass now and were removed.) */
 static const struct { const char *id, *evidence; } known_misses[] = {
-    { "1/8/tuned", "l_ah changes by 1.2e-4 with the resolution" },
-    { "1/8/alternate", "l_ah changes by 5.2e-4 with the resolution" },
-    { "1/8/near2", "l_ha, l_ah, l_aa change by 1.2e-4 to 1.6e-4" },
     { "2/2/alternate", "l_ah changes by 1.4e-4 with the resolution" },
 };
 enum { NKNOWN = sizeof known_misses / sizeof known_misses[0] };
