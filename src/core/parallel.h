@@ -15,7 +15,7 @@
 #include <stdatomic.h>
 
 /* Most workers any call uses (a bound for per-worker arrays). */
-enum { DT_MAXTHREADS = 64 };
+enum { DT_MAXTHREADS = 256 };   /* = the CLI's DT_THREADS_MAX */
 
 typedef void (*dt_item_fn)(void *arg, int worker, int item);
 
