@@ -84,7 +84,7 @@ expect 0 "flutter runs quietly when k_f exists" '' '^$'
 csv_shape 6 "$FH"
 ok $? "flutter: one CSV table, header $FH" "$(result)"
 kf=$(column 1 | head -n 1)
-# physics.md §3 (the design note's own statement of the exact tuned theory):
+# help seed, section 3 (the exact tuned theory at this entry of Table I):
 # "with x_alpha = -0.1, omega_h/omega_alpha = 1.4 the main boundary is near
 # k = 1.09 while beta = 180 deg is unstable again for k ~ 1.20-1.215": the
 # strict k_f is that window's top edge (1.20-1.22 allows its rounding),
@@ -92,7 +92,7 @@ kf=$(column 1 | head -n 1)
 awk -v k="$kf" 'BEGIN { exit !(k >= 1.20 && k <= 1.22) }' && [ "$(column 6 | head -n 1)" = 1 ] &&
     [ "$(column 3 | head -n 1)" = bending ] && [ "$(column 4 | head -n 1)" = 180 ] &&
     awk -v k="$(column 1 | sed -n 2p)" 'BEGIN { exit !(k >= 1.08 && k <= 1.10) }'
-ok $? "flutter: x_alpha -0.1, ratio 1.4: k_f = $kf, bending at 180, resonance-driven; the main boundary near 1.09 (physics.md §3)" "$(result)"
+ok $? "flutter: x_alpha -0.1, ratio 1.4: k_f = $kf, bending at 180, resonance-driven; the main boundary near 1.09 (help seed)" "$(result)"
 digits_ok 1 5
 ok $? "flutter: kf and omega_re with at least 10 significant digits" "$(result)"
 

@@ -1,7 +1,7 @@
 # flutter_physics.sh — the flutter boundary's physics through the commands:
 # the SDOF torsion model as the limit of the coupled one far from
 # omega_h/omega_alpha = 1, and each statement of the seed's Results section
-# (physics.md §4.6) on the main boundary k_f,main, asserted as the seed
+# (help seed, section 2) on the main boundary k_f,main, asserted as the seed
 # states it.  A statement the model did not reproduce would be marked
 # '# TODO' (an expected failure) with its evidence, so the day it holds shows;
 # with the corrected leading-edge term (issue 9) all four hold.
@@ -38,10 +38,10 @@ marg=$(for b in 30 150; do tors $b; done | awk '$1 < 0.001 && $1 > -0.001 { n++ 
 ok $? "seed statement 1b holds: torsion grows at beta = 60, 90, 120, is damped at 0, 180-330, marginal at 30 and 150 ($grow/3, $damp/6, $marg/2)" "$(result)"
 [ "$(awk -F, 'NR > 1 && $5 == "torsion"' <<<"$OUT" | wc -l)" -eq 12 ]
 ok $? "... (all 12 phases have their torsion mode)" "$(result)"
-# the numbers physics.md §4.6 gives from the A&G coefficients, to 1e-4
+# the numbers help seed (section 2) gives from the A&G coefficients, to 1e-4
 awk -F, 'NR > 1 && $5 == "torsion" { d[$1] = $4 }
     END { exit !((d[60] + 0.0037)^2 < 1e-8 && (d[90] + 0.0048)^2 < 1e-8 && (d[120] + 0.0034)^2 < 1e-8) }' <<<"$OUT"
-ok $? "... with the damping physics.md derives from the A&G coefficients: -0.0037, -0.0048, -0.0034 at 60, 90, 120" "$(result)"
+ok $? "... with the damping help seed gives from the A&G coefficients: -0.0037, -0.0048, -0.0034 at 60, 90, 120" "$(result)"
 
 # ---- SDOF as the limit of the coupled model
 # With x_alpha = 0 the bending row couples to torsion only through the lift
@@ -93,7 +93,7 @@ ok $? "seed statement 2 holds at midchord: eps = 0.1 lowers k_f,main at every ra
 # Statement 3 (seed): at 60% chord detuning changes k_f little.  Little
 # against what it does at 40% and 50% (a third of the median change at
 # each), and at no ratio more than the seed's own reading of Table I
-# (+-0.015, physics.md §4.5).
+# (+-0.015, help seed section 3).
 med() { awk '{ d = $2 < 0 ? -$2 : $2; print d }' "$1" | sort -g | sed -n 13p; }
 m1=$(med delta_1) m2=$(med delta_2) m3=$(med delta_3)
 awk -v a="$m1" -v b="$m2" -v c="$m3" 'BEGIN { exit !(3 * c < a && 3 * c < b) }'

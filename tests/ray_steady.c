@@ -305,7 +305,7 @@ static int run_tests(void)
     }
     ok(iso < 1e-12, "S = 20: isolated plate 2/B at every phase (worst %.1e)", iso);
 
-    /* 27-28: physics.md ladder step 2 at k -> 0: M 1.281, xi 50, S/C = 2
+    /* 27-28: the phase-average check of `help method` section 9 at k -> 0: M 1.281, xi 50, S/C = 2
      * (2 B d >= C): the phase average of lift is the isolated plate's
      * 2/B (= 4/B per radian as a lift coefficient), of the LE moment 1/B.
      * 1e-12: the average over 64 phases is exact for this trigonometric
@@ -320,7 +320,7 @@ static int run_tests(void)
 
     /* 29-30: a geometry with several reflections inside the chord (M 1.2,
      * xi 60, S = 0.5: 2 B d = 0.33) and Cascade B: the phase average
-     * equals blade 0 pitching alone among fixed blades (physics.md ladder
+     * equals blade 0 pitching alone among fixed blades (`help method` section 9,
      * step 2, first half), which the tracer computes with explicit blade
      * indices, no phase.  1e-12: both exact. */
     const double geo[2][3] = {{1.2, 60, 2.0}, {1.281, 63.4, 1.497}};

@@ -1,8 +1,8 @@
 # resonance.sh — the acoustic resonances of Cascade B.  Every listed (phase,
-# k_res) must satisfy the cut-off condition of physics.md §2,
+# k_res) must satisfy the cut-off condition of `help method` section 6,
 #   (k M + M_t s)^2 = (1 - M_a^2) s^2,  s = (phase + 2 pi m) / (per S),
 # for some Floquet order m; the list must hold every solution in krange (the
-# roots are enumerated here over m independently); the values physics.md
+# roots are enumerated here over m independently); the values help resonance
 # quotes for Cascade B must appear; and `resonance at K` must give back the
 # phase of each k_res.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
@@ -64,13 +64,13 @@ ok $? "... which are at least 8" "$OUT"
 tail -n +2 <<<"$OUT" | awk -F, '{ d = $2; gsub(/[^0-9]/, "", d); sub(/^0+/, "", d); if (length(d) < 10) bad = 1 } END { exit bad }'
 ok $? "k_res carries at least 10 significant digits" "$OUT"
 
-# physics.md §3 for Cascade B: beta = 210 near k = 1.00, 180 and 330 near
+# help resonance for Cascade B: beta = 210 near k = 1.00, 180 and 330 near
 # 1.20, 150 near 1.40.
-# (0.01: physics.md gives these k to two decimals)
+# (0.01: help resonance gives these k to two decimals)
 for pair in 210:1.00 180:1.20 330:1.20 150:1.40; do
     beta=${pair%:*} k=${pair#*:}
     awk -F, -v b="$beta" -v k="$k" 'NR > 1 && $1 == b && ($2 - k) ^ 2 < 0.01 ^ 2 { f = 1 } END { exit !f }' <<<"$OUT"
-    ok $? "beta = $beta resonates near k = $k (physics.md)" "$OUT"
+    ok $? "beta = $beta resonates near k = $k (help resonance)" "$OUT"
 done
 rows=$OUT
 
@@ -89,9 +89,9 @@ ok $? "'resonance at k_res' lists the phase of every row" "$bad"
 
 run -e 'set format csv; resonance at'
 expect 0 "resonance at (the current k = 1) runs" '^k,phase_deg$' '^$'
-# (2 deg: physics.md gives 209.7 and 335.0, rounded here to 210 and 335)
+# (2 deg: help resonance gives 209.7 and 335.0, rounded here to 210 and 335)
 awk -F, 'NR > 1 && ($2 - 210) ^ 2 < 4 { a = 1 } NR > 1 && ($2 - 335) ^ 2 < 4 { b = 1 } END { exit !(a && b) }' <<<"$OUT"
-ok $? "at k = 1 Cascade B resonates near beta 210 and 335 degrees (physics.md §2)" "$OUT"
+ok $? "at k = 1 Cascade B resonates near beta 210 and 335 degrees (help resonance)" "$OUT"
 
 # Alternate spacing: super-cell phases 720 r/N over a two-blade period.
 run -e 'set detuning 0.1 format csv; resonance'

@@ -1,5 +1,5 @@
 /* stack_potential.c -- a second solver for the tuned cascade's unsteady
- * loads l_hh, l_ha, l_ah, l_aa (physics.md section 2 normalisation, EA at
+ * loads l_hh, l_ha, l_ah, l_aa (the normalisation of help physics, EA at
  * midchord), built so that it does not contain the leading-edge assumption
  * of src/core/aero.c (nor of tests/moc_stack.c), checked against
  * ag_cascadeB_k1_ea050.csv (converged Adamczyk-Goldstein, copied from
@@ -12,7 +12,7 @@
  *
  * How.  The velocity POTENTIAL, not the pressure: with phi = Phi e^{-i delta x},
  * Y = B y the potential equation is Phi_xx - Phi_YY + mu^2 Phi = 0
- * (physics.md section 2), x time-like, marched by characteristics: a square
+ * (`help method` section 1), x time-like, marched by characteristics: a square
  * lattice x = i h, Y = l h, h = D/m (D = B S cos xi: every blade on a row),
  * and the characteristic diamond N + S - E - W = -(mu^2 h^2/4)(N + S + E + W).
  *   * Each surface of each blade carries its own values; flow tangency
@@ -61,7 +61,7 @@
  * Environment (exploration): STACK_TAPER (fraction of the stack at full
  * amplitude, default 0.33; 1 = plain truncation), STACK_EPS (k -> k - i eps),
  * STACK_ISO (blade 0 alone), STACK_ALONE (only blade 0 moves: the phase
- * average of physics.md ladder step 2). */
+ * average of `help method` section 9). */
 #define _POSIX_C_SOURCE 200809L
 #include <complex.h>
 #include <math.h>
@@ -436,7 +436,7 @@ int main(int argc, char **argv)
         waitpid(pid, NULL, 0);
     }
 
-    /* 1: the isolated plate (blade 0 alone) against physics.md section 4's
+    /* 1: the isolated plate (blade 0 alone) against `help method` section 9's
      * four coefficients (M 1.281, k = 1, EA at midchord).  5e-4: they are
      * quoted to 4 decimals and the lattice (m = 64) is good to ~1e-4 there. */
     {
@@ -450,7 +450,7 @@ int main(int argc, char **argv)
         double e = 0;
         for (int i = 0; i < 4; i++)
             e = fmax(e, cabs(got[i] - want[i]));
-        ok(e < 5e-4, "isolated plate: l_hh l_ha l_ah l_aa as physics.md (worst %.1e)", e);
+        ok(e < 5e-4, "isolated plate: l_hh l_ha l_ah l_aa as published (worst %.1e)", e);
     }
     /* 2-3: k -> 0 (k = 1e-4): the pitch lift of the stack against the exact
      * steady ray tracing of steady_cascadeB.csv, which includes the waves

@@ -1,4 +1,4 @@
-/* table1.h — the rotors of the seed's Table I (physics.md §4.5) and one
+/* table1.h — the rotors of the seed's Table I (help seed, section 3) and one
  * complete run of it with the exact cascade solver, shared by the test that
  * compares our k_f with the seed's (tests/test_table1.c) and the benchmark
  * that times it (bench/bench_table1.c).

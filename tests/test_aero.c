@@ -1,5 +1,5 @@
-/* test_aero.c — the aerodynamic core against the validation ladder of
- * physics.md §4: the isolated plate (published numbers, Ackeret limit), the
+/* test_aero.c — the aerodynamic core against the checks of `help method`
+ * section 9: the isolated plate (published numbers, Ackeret limit), the
  * exact k -> 0 ray tracing of Cascade B and the converged Adamczyk-Goldstein
  * coefficients at k = 1 (shared/validation, copied here), the phase-average
  * identity, the eps = 0 identity between the detuned and the tuned solvers,
@@ -46,7 +46,7 @@ static void test_isolated_plate(void)
     dt_plate_loads(1.281, 1.0, &L);
     dt_tuned_coefs c;
     dt_loads_tuned(&L, 0.5, &c);
-    /* physics.md §4.1 */
+    /* the isolated plate's published values (`help method` section 9) */
     ok(cabs(c.lhh - (-0.6440 - 1.7118 * I)) < 1e-4, "isolated plate l_hh = %.5f%+.5fi", creal(c.lhh), cimag(c.lhh));
     ok(cabs(c.lha - (-3.5772 + 0.7797 * I)) < 1e-4, "isolated plate l_ha = %.5f%+.5fi", creal(c.lha), cimag(c.lha));
     ok(cabs(c.lah - (0.1535 + 0.5083 * I)) < 1e-4, "isolated plate l_ah = %.5f%+.5fi", creal(c.lah), cimag(c.lah));
@@ -202,7 +202,7 @@ static void test_adamczyk_goldstein(void)
     dt_aero_free(a);
 }
 
-/* physics.md §4.2: with 2 B d >= C the phase average of every coefficient is
+/* `help method` section 9: with 2 B d >= C the phase average of every coefficient is
  * the isolated plate.  The midpoint rule over 1440 phases integrates the
  * square-root cusps at the resonances to ~3e-5. */
 static void test_phase_average(void)
@@ -249,7 +249,7 @@ static void test_phase_average(void)
     dt_aero_free(ad);
 }
 
-/* physics.md §2, §4.4: l(beta) = [l^e]_Re(2 beta) + e^{i beta} [l^o]_Re(2 beta)
+/* help physics, `help method` section 9: l(beta) = [l^e]_Re(2 beta) + e^{i beta} [l^o]_Re(2 beta)
  * and, seen from the odd blade, [l^o]_Ro(2 beta) + e^{-i beta} [l^e]_Ro(2 beta).
  * The identity is exact; the two solvers sum the far field over different
  * periods (S and 2S), so they agree to 1e-10 once both are converged to that
@@ -287,7 +287,7 @@ static void test_eps0_identity(void)
     dt_aero_free(a);
 }
 
-/* physics.md §4.7: doubling every resolution parameter changes the Cascade B
+/* `help method` section 8: doubling every resolution parameter changes the Cascade B
  * coefficients at k = 1 by less than 1e-4 relative (phases 2 deg or more from
  * a resonance). */
 static void test_convergence(void)

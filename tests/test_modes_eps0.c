@@ -1,4 +1,4 @@
-/* test_modes_eps0.c — the eps = 0 identity of the eigenproblems (physics.md
+/* test_modes_eps0.c — the eps = 0 identity of the eigenproblems (help physics:
  * §3) on the real solver: the alternate-blade (4x4, per = 2) modes of an
  * undetuned rotor at super-cell phase Phi are the union of the tuned (2x2)
  * modes at beta = Phi/2 and Phi/2 + 180 deg.  Three routes:

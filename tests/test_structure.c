@@ -1,13 +1,14 @@
 /* test_structure.c — checks of the typical-section eigenproblems (structure.h)
- * against closed forms, the equations of physics.md §3 written out literally,
- * the eps = 0 alternate-blade identity, the SDOF limit and the mode-type rule.
+ * against closed forms, the equations of help physics (Eigenproblem)
+ * written out literally, the eps = 0 alternate-blade identity, the SDOF
+ * limit and the mode-type rule.
  * Prints TAP. */
 /* Tolerances and their reasons: 1e-12 to 1e-14 where the result is a closed
  * form or an identity of the same arithmetic (2x2 and 4x4 eigenproblems in
  * double precision, conditioned to O(1)); 1e-9 for the eps = 0 union, where
  * the alternate-blade loads are rebuilt from the tuned ones with sums of
- * exponentials; 2e-4 for the published plate values, which physics.md
- * gives to 4 decimals; 1e-3 for the SDOF limit at omega_h/omega_a = 40,
+ * exponentials; 2e-4 for the published plate values (`help method` section 9),
+ * given to 4 decimals; 1e-3 for the SDOF limit at omega_h/omega_a = 40,
  * where the difference falls like 1/ratio^2 (checked by the ratios
  * 0.2-0.3 of successive doublings, 1/4 in theory). */
 #include <complex.h>
@@ -107,8 +108,9 @@ static double residual_tuned(const dt_section *s, const dt_tuned_coefs *a, const
     return (cabs(r1) + cabs(r2)) / (s->mu * (cabs(h) + cabs(al)));
 }
 
-/* The 4x4 equations written literally from physics.md §2 eqs. 4-5 and §3:
- * force and moment on each reference blade from both sets' motions. */
+/* The 4x4 equations written literally from help physics (Loads and
+ * coefficients, Eigenproblem) and the seed's eqs. 4-5: force and moment on
+ * each reference blade from both sets' motions. */
 static double residual_detuned(const dt_structure *st, const dt_influence *a, const dt_mode *m)
 {
     double complex Om = m->Omega;
@@ -146,9 +148,10 @@ static void test_residuals(void)
 {
     dt_tuned_coefs a;
     plate_coefs(1.281, 1.0, 0.5, &a);
-    /* physics.md §4.1 numbers: the provider chain gives the published plate */
-    tap_cclose(a.lhh, -0.6440 - 1.7118 * I, 2e-4, 0, "plate l_hh at M 1.281, k 1 (physics.md 4.1)");
-    tap_cclose(a.laa, 0.5789 - 1.3590 * I, 2e-4, 0, "plate l_aa at M 1.281, k 1 (physics.md 4.1)");
+    /* the isolated plate's published numbers (`help method` section 9):
+     * the provider chain gives the published plate */
+    tap_cclose(a.lhh, -0.6440 - 1.7118 * I, 2e-4, 0, "plate l_hh at M 1.281, k 1 (published)");
+    tap_cclose(a.laa, 0.5789 - 1.3590 * I, 2e-4, 0, "plate l_aa at M 1.281, k 1 (published)");
     dt_section s = section(5, 0.5, 0.2, 0.01, 0.02, 0.7, 1.0);
     dt_mode m[2];
     int n;
@@ -157,7 +160,7 @@ static void test_residuals(void)
     double worst = 0;
     for (int i = 0; i < n; i++)
         worst = fmax(worst, residual_tuned(&s, &a, &m[i]));
-    ok(worst < 1e-12, "tuned eigenpairs satisfy physics.md §3 equations (residual %.2g)", worst);
+    ok(worst < 1e-12, "tuned eigenpairs satisfy the equations of help physics (residual %.2g)", worst);
 
     /* structurally detuned sets, arbitrary (non-symmetric) influence coefficients */
     dt_structure sd;

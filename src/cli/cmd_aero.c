@@ -1,5 +1,5 @@
 /* cmd_aero.c — aero and influence: the exact unsteady aerodynamic
- * coefficients of the current cascade at the current k (physics.md §2).
+ * coefficients of the current cascade at the current k (help physics).
  *   aero [BETA...]   tuned l_hh, l_ha, l_ah, l_aa at every interblade phase
  *                    beta_r = 360 r/N, or at the listed phases (degrees)
  *   influence        the 16 alternate-spacing influence coefficients at every
@@ -40,7 +40,8 @@ static void accuracy_note(struct dt_session *s, int per, double phase)
     double e = NAN;
     if (dt_aero_accuracy(&s->p.cascade, per, s->p.k, phase, s->p.ea, &e) != DT_OK)
         e = NAN;
-    dt_table_note(s, "Coefficients per seed eq. 4 (dimensionless), EA at %g chord; estimated "
+    dt_table_note(s, "Coefficients normalised by pi rho b^3 omega^2 (lift) and pi rho b^4 omega^2 "
+                  "(moment) (help physics), EA at %g chord; estimated "
                   "relative accuracy %.0e (refined resolution at %s = %g deg; help method).",
                   s->p.ea, e, per == 1 ? "beta" : "Phi", phase * 180 / M_PI);
 }

@@ -1,4 +1,4 @@
-/* cmd_flutter.c — the flutter commands (physics.md §3), all built on the
+/* cmd_flutter.c — the flutter commands (help flutter, help physics), all built on the
  * session's flutter problem (cli/solver.h):
  *   modes [sdof]              every aeroelastic eigenvalue at the current k,
  *                             every rotor phase

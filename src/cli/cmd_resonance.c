@@ -1,5 +1,5 @@
 /* cmd_resonance.c — resonance: the closed-form acoustic resonances of the
- * current rotor (physics.md §2-3, core/cascade.h).  A tuned rotor has the
+ * current rotor (help resonance, core/cascade.h).  A tuned rotor has the
  * interblade phases beta_r = 360 r / N (one blade per period); an
  * alternate-spacing rotor the super-cell phases Phi_r = 720 r / N (two). */
 #include <math.h>

@@ -48,7 +48,7 @@ enum { DT_PARAM_TEXT_MAX = 1024, DT_PARAM_VALUE_MAX = 2 * DT_PARAM_TEXT_MAX + 8 
  * core/loads.h), or DT_BOTH_SETS. */
 enum { DT_BOTH_SETS = -1 };
 
-/* The structural parameters of one blade set (physics.md §3).  The even set
+/* The structural parameters of one blade set (help physics: Structure).  The even set
  * is the reference: omega_0 = its omega_alpha. */
 typedef struct {
     double mu;       /* mass ratio m/(pi rho b^2) */

@@ -2,7 +2,7 @@
  * cascade of flat plates in supersonic flow with a subsonic leading-edge locus,
  * for any number of blades per period (1: tuned, 2: alternate spacing).
  *
- * Method (derivation in doc/aero-method.md and `help aero`): every blade is a
+ * Method (derivation in `help method`): every blade is a
  * pressure-jump (doublet) sheet in free space.  The self-influence of a blade is
  * inverted in closed form (the isolated-plate Volterra operator), which turns
  * the blade condition into an integral equation of the second kind for the

@@ -1,5 +1,5 @@
 /* cascade.c — validation of cascade geometry and the closed-form acoustic
- * resonance conditions (physics.md §2 and §6). */
+ * resonance conditions (help physics; `help method` section 6). */
 #include "cascade.h"
 
 #include <limits.h>

@@ -1,8 +1,8 @@
 /* cascade.h — geometry of a two-dimensional flat-plate cascade in supersonic
- * relative flow with a subsonic leading-edge locus (physics.md §2), and the
+ * relative flow with a subsonic leading-edge locus (help physics), and the
  * closed-form acoustic-resonance reduced frequencies of every phase.
  *
- * Conventions (binding, physics.md §2): chord C = 1, x along the chord from the
+ * Conventions (binding; help physics): chord C = 1, x along the chord from the
  * leading edge in the flow direction, y normal to it; blade j+1 is the +y
  * neighbour and its leading edge is displaced by S (sin xi, cos xi).  With
  * alternate-spacing detuning eps, blade 2m sits at 2m S and blade 2m+1 at

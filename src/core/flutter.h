@@ -1,4 +1,4 @@
-/* flutter.h — the flutter analysis of a rotor (physics.md §3): modes of every
+/* flutter.h — the flutter analysis of a rotor (help flutter, help physics): modes of every
  * interblade (tuned) or super-cell (alternate-blade) phase at a reduced
  * frequency, the least-stable damping, root-locus data, and the search for
  * every unstable interval of k with the two boundaries k_f (strict, exact

@@ -1,5 +1,5 @@
 /* kernels.h — the Klein–Gordon kernels of the supersonic flat-plate cascade
- * (derivation in help/aero and doc/aero-method.md).
+ * (derivation in `help method`).
  *
  * With p = P e^{-i delta x}, Y = B y, the pressure obeys P_xx - P_YY + mu^2 P = 0
  * (delta = k M^2/B^2, mu = k M/B^2).  A pressure-jump (doublet) sheet dp on a

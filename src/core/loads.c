@@ -1,7 +1,7 @@
 /* loads.c — from basis loads to the seed's normalised coefficients.
  * Per unit motion: l_h = -4L/(pi k^2 h), l_a = -8L/(pi k^2 alpha),
  * m_h = 8M/(pi k^2 h), m_a = 16M/(pi k^2 alpha), M = int (x0 - x) dp dx
- * (physics.md §2). */
+ * (help physics: Loads and coefficients). */
 #include "loads.h"
 
 #include <math.h>

@@ -5,7 +5,7 @@
  * reference blade for two *basis upwash* distributions imposed on one blade
  * set.  Because the problem is linear, the coefficients for plunge and for
  * pitch about any elastic axis follow from these by a 2x2 combination
- * (physics.md §2), so a cache of loads per (cascade, k, phase) serves every
+ * (help physics: Loads and coefficients), so a cache of loads per (cascade, k, phase) serves every
  * elastic-axis position and every structural parameter.
  *
  * Basis upwash on the moving set (both surfaces):  w0(x) = 1,  w1(x) = x - 1/2.
@@ -31,7 +31,7 @@ typedef struct {
     double complex moment[2][2][2];
 } dt_blade_loads;
 
-/* The tuned coefficients of the seed's eq. 4 (physics.md §2). */
+/* The tuned coefficients of the seed's eq. 4 (help physics: Loads and coefficients). */
 typedef struct {
     double complex lhh;   /* lift due to plunge   */
     double complex lha;   /* lift due to pitch    */

@@ -1,4 +1,4 @@
-/* plate.h — the isolated flat plate in supersonic flow (physics.md §4.1), the
+/* plate.h — the isolated flat plate in supersonic flow (`help method` section 2), the
  * building block of the cascade solver and the first rung of the validation
  * ladder.  For one plate the upper-surface potential is
  *   phi+(x) = -(1/B) int_0^x w(s) exp(-i delta (x-s)) J0(mu (x-s)) ds,

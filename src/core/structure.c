@@ -1,5 +1,5 @@
 /* structure.c — assembly and solution of the typical-section aeroelastic
- * eigenproblems (physics.md §3).
+ * eigenproblems (help physics: Eigenproblem).
  *
  * Derivation.  For a blade with plunge h (down), pitch alpha (LE up) about the
  * elastic axis, lift L (up) and moment M (LE up):
@@ -13,7 +13,7 @@
  *     Omega mu gamma_h^2 (1+2i zeta_h) (h/b) = (mu + l_h)(h/b) + (mu x_a + l_a) alpha
  *     Omega mu r_a^2 gamma_a^2 (1+2i zeta_a) alpha = (mu x_a + m_h)(h/b) + (mu r_a^2 + m_a) alpha
  * i.e. Omega K q = A q with K diagonal (stiffness) and A = inertia + aero;
- * this is physics.md §3's pair of equations moved to the form K^-1 A q = Omega q.
+ * this is the pair of equations of help physics (Eigenproblem) moved to the form K^-1 A q = Omega q.
  *
  * Alternate blades (seed eqs. 5 and 7).  In the super-cell wave of phase Phi
  * blade 2m moves as (h_Re, alpha_Re) e^{i m Phi} and blade 2m+1 as
@@ -210,7 +210,7 @@ static dt_status solve(int n, double complex A[MAXN][MAXN], const double complex
                 ea += s->mu * s->r_alpha * s->r_alpha * c2;
         }
         md->vec[ib] = creal(md->vec[ib]);   /* exactly real, as documented */
-        /* physics.md §3: bending where mu |h/b|^2 > mu r_a^2 |alpha|^2; with two
+        /* help physics (Eigenproblem): bending where mu |h/b|^2 > mu r_a^2 |alpha|^2; with two
          * sets the sums over both reference blades are compared. */
         md->type = eb > ea ? DT_BENDING : DT_TORSION;
     }

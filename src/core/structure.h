@@ -1,10 +1,10 @@
 /* structure.h — the typical-section structural model of each blade set and
- * the aeroelastic eigenproblems built on it (physics.md §3): the tuned 2x2
+ * the aeroelastic eigenproblems built on it (help physics: Eigenproblem): the tuned 2x2
  * problem per interblade phase beta, the alternate-blade (detuned) 4x4 problem
  * per super-cell phase Phi, and the single-degree-of-freedom (SDOF) torsion
  * model obtained by dropping the bending rows and columns.
  *
- * Conventions (binding, physics.md §2-3): h positive down (-y), alpha positive
+ * Conventions (binding; help physics): h positive down (-y), alpha positive
  * leading edge up, lift positive up, moment positive LE up, time factor
  * e^{i omega t}.  The eigenvalue is Omega = (omega0/omega)^2 with omega0 the
  * even set's torsion frequency; omega/omega0 = 1/sqrt(Omega) (root with
@@ -36,7 +36,7 @@ typedef struct {
     dt_section set[2];
 } dt_structure;
 
-enum { DT_BENDING = 0, DT_TORSION = 1 };   /* mode type, physics.md §3 rule */
+enum { DT_BENDING = 0, DT_TORSION = 1 };   /* mode type, the rule of help physics (Eigenproblem) */
 
 /* One aeroelastic mode. */
 typedef struct {
@@ -68,7 +68,7 @@ dt_structure dt_structure_uniform(const dt_section *s);
 int dt_structure_detuned(const dt_structure *s);
 
 /* Modes of the tuned rotor at one interblade phase: the 2x2 problem of
- * physics.md §3 with the tuned coefficients *aero at that (k, beta), or the
+ * help physics (Eigenproblem) with the tuned coefficients *aero at that (k, beta), or the
  * 1x1 SDOF torsion problem when sdof != 0.  aero == NULL means no aerodynamic
  * forces (in-vacuo natural modes).  Writes *nmodes (2, or 1 for SDOF) modes
  * to the caller's modes[] (room for 2), sorted by increasing Re(omega).
