@@ -2,7 +2,7 @@
 # every parameter with units, per-set (structural detuning) values, and
 # refusals that exit 1 naming the place, the parameter, the value and the range.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
-plan 69    # fixed: a test that drops out fails the plan
+plan 74    # fixed: a test that drops out fails the plan
 cd "$SCRATCH" || exit 1
 
 # The defaults of the brief: Cascade B and the seed's typical section.
@@ -16,6 +16,12 @@ for want in 'mach 1.281' 'stagger 63.4 deg' 'solidity 1.497' 'blades 12' 'detuni
     grep -Eq "^$name +$value( |$)" <<<"$OUT"
     ok $? "default $name is $value" "$OUT"
 done
+# threads: the online cores (as getconf counts them, at most 256), at least 1
+cores=$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)
+[ "$cores" -ge 1 ] 2>/dev/null || cores=1
+[ "$cores" -gt 256 ] && cores=256
+grep -Eq "^threads +$cores( |\$)" <<<"$OUT"
+ok $? "default threads is the number of online cores ($cores)" "$OUT"
 run -e 'show zeta'
 expect 0 "show zeta gives the common damping ratio" '^zeta +0\.0025 ' '^$'
 
@@ -44,6 +50,7 @@ set ratio 1.4|1.4
 set wa 1.05|1.05
 set krange 0.8 1.6|0.8 1.6
 set resband 0.01|0.01
+set threads 3|3
 CASES
 # show honours the format it sets: in CSV, the row of the show table.
 run -e 'set format csv; show format'
@@ -94,6 +101,9 @@ set ralpha 0.5x|ralpha: '0\.5x' is not a number \(unexpected 'x' after the numbe
 set ea 2|ea = 2 is out of range: ea must be in \[0, 1\]
 set krange 1.5 1|krange = 1\.5 1 is out of range: krange must be LO HI with 0 < LO < HI
 set format json|format = json refused: format must be table or csv
+set threads 0|threads = 0 refused: threads must be an integer in \[1, 256\]
+set threads 257|threads = 257 refused: threads must be an integer in \[1, 256\]
+set threads 1.5|threads = 1\.5 refused: threads must be an integer
 CASES
 
 # The same in a command file: the message names FILE:LINE.

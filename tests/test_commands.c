@@ -50,7 +50,8 @@ static int same_params(const dt_params *a, const dt_params *b)
 #define SAME(f) (memcmp(&a->f, &b->f, sizeof a->f) == 0)
     int same = SAME(cascade.mach) && SAME(cascade.stagger) && SAME(cascade.solidity) &&
                SAME(cascade.detuning) && SAME(cascade.blades) && SAME(stagger_deg) && SAME(k) &&
-               SAME(ea) && SAME(wa) && SAME(krange) && SAME(resband) && SAME(format);
+               SAME(ea) && SAME(wa) && SAME(krange) && SAME(resband) && SAME(threads) &&
+               SAME(format);
     for (int s = 0; s < 2; s++)
         same = same && SAME(set[s].mu) && SAME(set[s].ralpha) && SAME(set[s].xalpha) &&
                SAME(set[s].zetah) && SAME(set[s].zetaa) && SAME(set[s].ratio);

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli/parse.h"
 #include "plot/plot.h"   /* the plot settings' checks (plot settings block) */
@@ -33,6 +34,12 @@ void dt_params_set_cascade(dt_params *p, const dt_cascade *c)
     p->stagger_deg = nice_degrees(c->stagger);
 }
 
+int dt_online_cores(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);   /* -1 where it is not known */
+    return n < 1 ? 1 : n > DT_THREADS_MAX ? DT_THREADS_MAX : (int)n;
+}
+
 void dt_params_default(dt_params *p)
 {
     memset(p, 0, sizeof *p);
@@ -53,6 +60,7 @@ void dt_params_default(dt_params *p)
     p->krange[0] = 0.5;
     p->krange[1] = 2.0;
     p->resband = 0.02;
+    p->threads = dt_online_cores();
     p->format = DT_FORMAT_TABLE;
 }
 
@@ -200,25 +208,55 @@ static int set_detuning(const dt_param *prm, dt_params *p, int which,
     return store_real(prm, p, which, x, values[0], err, len);
 }
 
-enum { BLADES_MAX = 100000 };
+/* ---- generic integer parameters ---- */
 
-static int set_blades(const dt_param *prm, dt_params *p, int which,
-                      char *const *values, char *err, size_t len)
+static int *int_field(const dt_param *prm, dt_params *p)
+{
+    return (int *)((char *)p + prm->offset);
+}
+
+/* An integer in [lo, hi] (the bounds of the table line; the flags of a
+ * real's bounds do not apply: both ends are always included). */
+int dt_param_set_int(const dt_param *prm, dt_params *p, int which,
+                     char *const *values, char *err, size_t len)
 {
     (void)which;
     long n;
     char why[200];
-    if (dt_parse_int(values[0], 2, BLADES_MAX, &n, why, sizeof why))
+    if (dt_parse_int(values[0], (long)prm->lo, (long)prm->hi, &n, why, sizeof why))
         return refuse(prm, values[0], "refused", err, len);
-    p->cascade.blades = (int)n;
+    *int_field(prm, p) = (int)n;
     return 0;
 }
 
-static void get_blades(const dt_param *prm, const dt_params *p, int which,
+void dt_param_get_int(const dt_param *prm, const dt_params *p, int which,
+                      int exact, char *buf, size_t len)
+{
+    (void)which; (void)exact;
+    snprintf(buf, len, "%d", *int_field(prm, (dt_params *)p));
+}
+
+/* ---- word-valued parameters ----
+ * The value is an int field indexing prm->choices: one of those words,
+ * exactly (a prefix could mean another word once the list grows). */
+
+int dt_param_set_word(const dt_param *prm, dt_params *p, int which,
+                      char *const *values, char *err, size_t len)
+{
+    (void)which;
+    for (int i = 0; prm->choices[i]; i++)
+        if (strcmp(values[0], prm->choices[i]) == 0) {
+            *int_field(prm, p) = i;
+            return 0;
+        }
+    return refuse(prm, values[0], "refused", err, len);
+}
+
+void dt_param_get_word(const dt_param *prm, const dt_params *p, int which,
                        int exact, char *buf, size_t len)
 {
-    (void)prm; (void)which; (void)exact;
-    snprintf(buf, len, "%d", p->cascade.blades);
+    (void)which; (void)exact;
+    snprintf(buf, len, "%s", prm->choices[*int_field(prm, (dt_params *)p)]);
 }
 
 /* zeta: sets both damping ratios of the chosen set(s). */
@@ -301,25 +339,6 @@ static void get_krange(const dt_param *prm, const dt_params *p, int which,
 
 static const char *const format_words[] = { "table", "csv", NULL };
 
-static int set_format(const dt_param *prm, dt_params *p, int which,
-                      char *const *values, char *err, size_t len)
-{
-    (void)which;
-    for (int i = 0; format_words[i]; i++)
-        if (strcmp(values[0], format_words[i]) == 0) {
-            p->format = i;
-            return 0;
-        }
-    return refuse(prm, values[0], "refused", err, len);
-}
-
-static void get_format(const dt_param *prm, const dt_params *p, int which,
-                       int exact, char *buf, size_t len)
-{
-    (void)prm; (void)which; (void)exact;
-    snprintf(buf, len, "%s", format_words[p->format]);
-}
-
 /* ---- plot settings: terminal, size, output, title, xlabel, ylabel ----
  * The settings `plot` draws with (cmd_plot.c, help plot).  Text is checked
  * by the plot layer when it is set, so a title that gnuplot must not see
@@ -338,27 +357,17 @@ static dt_plot_terminal plot_terminal_of(const dt_params *p)
     return t;
 }
 
+/* terminal: a word of dt_plot_terminal_words. */
 static int set_terminal(const dt_param *prm, dt_params *p, int which,
                         char *const *values, char *err, size_t len)
 {
-    (void)which;
-    for (int i = 0; dt_plot_terminal_words[i]; i++)
-        if (strcmp(values[0], dt_plot_terminal_words[i]) == 0) {
-            p->plot_terminal = i;
-            /* A size is in the terminal's own unit (pixels, points or
-             * characters), so a new terminal starts from its default size;
-             * `set terminal png size 800,600` gives both at once. */
-            p->plot_width = p->plot_height = 0;
-            return 0;
-        }
-    return refuse(prm, values[0], "refused", err, len);
-}
-
-static void get_terminal(const dt_param *prm, const dt_params *p, int which,
-                         int exact, char *buf, size_t len)
-{
-    (void)prm; (void)which; (void)exact;
-    snprintf(buf, len, "%s", dt_plot_terminal_words[p->plot_terminal]);
+    if (dt_param_set_word(prm, p, which, values, err, len))
+        return 1;
+    /* A size is in the terminal's own unit (pixels, points or characters),
+     * so a new terminal starts from its default size; `set terminal png
+     * size 800,600` gives both at once. */
+    p->plot_width = p->plot_height = 0;
+    return 0;
 }
 
 /* size: W,H (one word, as gnuplot writes it) or default. */
@@ -407,21 +416,39 @@ static char *text_field(const dt_param *prm, dt_params *p)
     return (char *)p + prm->offset;
 }
 
+/* Store the text value once the plot layer's check (bad: nonzero, with
+ * the reason in msg) has passed. */
+static int store_text(const dt_param *prm, dt_params *p, const char *value, int bad,
+                      const char *msg, char *err, size_t len)
+{
+    char shown[80];
+    if (bad) {
+        snprintf(err, len, "%s = '%s' refused: %s", prm->name,
+                 dt_printable(value, shown, sizeof shown), msg);
+        return 1;
+    }
+    snprintf(text_field(prm, p), DT_PARAM_TEXT_MAX + 1, "%s", value);
+    return 0;
+}
+
+/* title, xlabel, ylabel: one line of printable text. */
 static int set_text(const dt_param *prm, dt_params *p, int which,
                     char *const *values, char *err, size_t len)
 {
     (void)which;
-    char msg[400], shown[80];
-    int bad = strcmp(prm->name, "output") == 0
-                  ? dt_plot_check_output(values[0], msg, sizeof msg)
-                  : dt_plot_check_text(prm->name, values[0], msg, sizeof msg);
-    if (bad) {
-        snprintf(err, len, "%s = '%s' refused: %s", prm->name,
-                 dt_printable(values[0], shown, sizeof shown), msg);
-        return 1;
-    }
-    snprintf(text_field(prm, p), DT_PARAM_TEXT_MAX + 1, "%s", values[0]);
-    return 0;
+    char msg[400];
+    int bad = dt_plot_check_text(prm->name, values[0], msg, sizeof msg);
+    return store_text(prm, p, values[0], bad, msg, err, len);
+}
+
+/* output: a file name gnuplot may write (never a pipe). */
+static int set_output(const dt_param *prm, dt_params *p, int which,
+                      char *const *values, char *err, size_t len)
+{
+    (void)which;
+    char msg[400];
+    int bad = dt_plot_check_output(values[0], msg, sizeof msg);
+    return store_text(prm, p, values[0], bad, msg, err, len);
 }
 
 /* One word the line splitter reads back as the text: in single quotes, or
@@ -439,8 +466,7 @@ static void get_text(const dt_param *prm, const dt_params *p, int which,
         return;
     }
     if (!exact && !*t) {
-        snprintf(buf, len, "%s", strcmp(prm->name, "output") == 0 ? "(detune-FIGURE.EXT)"
-                                                                   : "(the figure's own)");
+        snprintf(buf, len, "(%s)", prm->empty);
         return;
     }
     char q = strchr(t, '\'') ? '"' : '\'';
@@ -466,76 +492,105 @@ static void get_text(const dt_param *prm, const dt_params *p, int which,
 }
 
 #define DT_PLOT_PARAMS \
-    { "terminal", "", "where plot draws: a window, a file format, or dumb text (help plot)", \
-      "auto, qt, wxt, x11, png, pngcairo, svg, pdf, pdfcairo or dumb", \
-      1, DT_PARAM_PLOT, set_terminal, get_terminal, 0, 0, 0, dt_plot_terminal_words }, \
-    { "size", "", "plot size W,H: pixels (png, svg, windows), points (pdf), characters (dumb)", \
-      "W,H (16 ... 10000; 10 ... 1000 characters for dumb) or default; reset by set terminal", \
-      1, DT_PARAM_PLOT, set_size, get_size, 0, 0, 0, NULL }, \
-    { "output", "", "file a png, svg or pdf plot is written to", \
-      "a file name not starting with '|', or '' for detune-FIGURE.EXT", \
-      1, DT_PARAM_PLOT, set_text, get_text, offsetof(dt_params, plot_output), 0, 0, NULL }, \
-    { "title", "", "plot title, replacing the figure's own", \
-      "one line of printable text (quote it), or '' for the figure's own", \
-      1, DT_PARAM_PLOT, set_text, get_text, offsetof(dt_params, plot_title), 0, 0, NULL }, \
-    { "xlabel", "", "plot x-axis label, replacing the figure's own", \
-      "one line of printable text (quote it), or '' for the figure's own", \
-      1, DT_PARAM_PLOT, set_text, get_text, offsetof(dt_params, plot_xlabel), 0, 0, NULL }, \
-    { "ylabel", "", "plot y-axis label, replacing the figure's own", \
-      "one line of printable text (quote it), or '' for the figure's own", \
-      1, DT_PARAM_PLOT, set_text, get_text, offsetof(dt_params, plot_ylabel), 0, 0, NULL },
+    { .name = "terminal", .unit = "", \
+      .meaning = "where plot draws: a window, a file format, or dumb text (help plot)", \
+      .range = "auto, qt, wxt, x11, png, pngcairo, svg, pdf, pdfcairo or dumb", \
+      .nvalues = 1, .flags = DT_PARAM_PLOT, .set = set_terminal, .get = dt_param_get_word, \
+      .offset = offsetof(dt_params, plot_terminal), .choices = dt_plot_terminal_words }, \
+    { .name = "size", .unit = "", \
+      .meaning = "plot size W,H: pixels (png, svg, windows), points (pdf), characters (dumb)", \
+      .range = "W,H (16 ... 10000; 10 ... 1000 characters for dumb) or default; reset by " \
+               "set terminal", \
+      .nvalues = 1, .flags = DT_PARAM_PLOT, .set = set_size, .get = get_size }, \
+    { .name = "output", .unit = "", .meaning = "file a png, svg or pdf plot is written to", \
+      .range = "a file name not starting with '|', or '' for detune-FIGURE.EXT", \
+      .nvalues = 1, .flags = DT_PARAM_PLOT, .set = set_output, .get = get_text, \
+      .offset = offsetof(dt_params, plot_output), .empty = "detune-FIGURE.EXT" }, \
+    { .name = "title", .unit = "", .meaning = "plot title, replacing the figure's own", \
+      .range = "one line of printable text (quote it), or '' for the figure's own", \
+      .nvalues = 1, .flags = DT_PARAM_PLOT, .set = set_text, .get = get_text, \
+      .offset = offsetof(dt_params, plot_title), .empty = "the figure's own" }, \
+    { .name = "xlabel", .unit = "", .meaning = "plot x-axis label, replacing the figure's own", \
+      .range = "one line of printable text (quote it), or '' for the figure's own", \
+      .nvalues = 1, .flags = DT_PARAM_PLOT, .set = set_text, .get = get_text, \
+      .offset = offsetof(dt_params, plot_xlabel), .empty = "the figure's own" }, \
+    { .name = "ylabel", .unit = "", .meaning = "plot y-axis label, replacing the figure's own", \
+      .range = "one line of printable text (quote it), or '' for the figure's own", \
+      .nvalues = 1, .flags = DT_PARAM_PLOT, .set = set_text, .get = get_text, \
+      .offset = offsetof(dt_params, plot_ylabel), .empty = "the figure's own" },
 /* ---- end of plot settings ---- */
 
 /* ---- the table, in the order show all and save use ---- */
 
 #define GLOBAL(field) offsetof(dt_params, field)
 #define PERSET(field) offsetof(dt_blade_set, field)
-#define REAL dt_param_set_real, dt_param_get_real
+#define REAL .set = dt_param_set_real, .get = dt_param_get_real
 
 const dt_param dt_param_table[] = {
-    { "mach", "", "relative inlet Mach number M", "> 1, with M cos(stagger) < 1",
-      1, DT_PARAM_LINKED | DT_LO_OPEN, set_mach, dt_param_get_real, GLOBAL(cascade.mach),
-      1, 0, NULL },
-    { "stagger", "deg", "stagger angle from axial", NULL,
-      1, DT_PARAM_LINKED | DT_LO_OPEN | DT_HI_OPEN, REAL, GLOBAL(stagger_deg), 0, 90, NULL },
-    { "solidity", "", "chord / spacing", NULL,
-      1, DT_PARAM_LINKED | DT_LO_OPEN, REAL, GLOBAL(cascade.solidity), 0, 0, NULL },
-    { "blades", "", "number of blades N",
-      "an integer in [2, 100000], even when detuning is not 0",
-      1, DT_PARAM_LINKED, set_blades, get_blades, 0, 0, 0, NULL },
-    { "detuning", "", "alternate-spacing level epsilon (10% = 0.1)",
-      "in [0, 1), at most 0.9 so that a pair's gap (1 - eps) S stays resolvable (10% = 0.1)",
-      1, DT_PARAM_LINKED | DT_LO_CLOSED | DT_HI_CLOSED, set_detuning, dt_param_get_real,
-      GLOBAL(cascade.detuning), 0, DT_DETUNING_MAX, NULL },
-    { "k", "", "reduced frequency omega C / U (full chord)",
-      "> 0, at most 20 (beyond, the chordwise grid cannot resolve the pressure waves)",
-      1, DT_LO_OPEN | DT_HI_CLOSED, REAL, GLOBAL(k), 0, DT_K_MAX, NULL },
-    { "ea", "chord", "elastic axis from the leading edge (a = 2 ea - 1)", NULL,
-      1, DT_LO_CLOSED | DT_HI_CLOSED, REAL, GLOBAL(ea), 0, 1, NULL },
-    { "xalpha", "semichords", "CG offset behind the elastic axis", NULL,
-      1, DT_PARAM_LINKED | DT_PARAM_PERSET, REAL, PERSET(xalpha), 0, 0, NULL },
-    { "mu", "", "mass ratio m / (pi rho b^2)", NULL,
-      1, DT_PARAM_PERSET | DT_LO_OPEN, REAL, PERSET(mu), 0, 0, NULL },
-    { "ralpha", "semichords", "radius of gyration about the elastic axis", NULL,
-      1, DT_PARAM_LINKED | DT_PARAM_PERSET | DT_LO_OPEN, REAL, PERSET(ralpha), 0, 0, NULL },
-    { "zeta", "", "structural damping ratio, bending and torsion (sets zetah, zetaa)", NULL,
-      1, DT_PARAM_PERSET | DT_PARAM_ALIAS | DT_LO_CLOSED, set_zeta, get_zeta, 0, 0, 0, NULL },
-    { "zetah", "", "structural damping ratio in bending", NULL,
-      1, DT_PARAM_PERSET | DT_LO_CLOSED, REAL, PERSET(zetah), 0, 0, NULL },
-    { "zetaa", "", "structural damping ratio in torsion", NULL,
-      1, DT_PARAM_PERSET | DT_LO_CLOSED, REAL, PERSET(zetaa), 0, 0, NULL },
-    { "ratio", "", "bending / torsion natural frequency omega_h / omega_alpha", NULL,
-      1, DT_PARAM_PERSET | DT_LO_OPEN, REAL, PERSET(ratio), 0, 0, NULL },
-    { "wa", "", "torsion frequency of the odd set / the even set's", NULL,
-      1, DT_LO_OPEN, REAL, GLOBAL(wa), 0, 0, NULL },
-    { "krange", "", "reduced-frequency range of the flutter search: LO HI",
-      "LO HI with 0 < LO < HI <= 20 (beyond 20 the chordwise grid cannot resolve the waves)",
-      2, 0, set_krange, get_krange, 0, 0, 0, NULL },
-    { "resband", "", "half-width in k of a resonance band",
-      ">= 0, at most 1 (a band is the neighbourhood of one resonance)",
-      1, DT_LO_CLOSED | DT_HI_CLOSED, REAL, GLOBAL(resband), 0, DT_RESBAND_MAX, NULL },
-    { "format", "", "how tables print: table (aligned) or csv", "table or csv",
-      1, 0, set_format, get_format, 0, 0, 0, format_words },
+    { .name = "mach", .unit = "", .meaning = "relative inlet Mach number M",
+      .range = "> 1, with M cos(stagger) < 1", .nvalues = 1,
+      .flags = DT_PARAM_LINKED | DT_LO_OPEN, .set = set_mach, .get = dt_param_get_real,
+      .offset = GLOBAL(cascade.mach), .lo = 1 },
+    { .name = "stagger", .unit = "deg", .meaning = "stagger angle from axial", .nvalues = 1,
+      .flags = DT_PARAM_LINKED | DT_LO_OPEN | DT_HI_OPEN, REAL, .offset = GLOBAL(stagger_deg),
+      .lo = 0, .hi = 90 },
+    { .name = "solidity", .unit = "", .meaning = "chord / spacing", .nvalues = 1,
+      .flags = DT_PARAM_LINKED | DT_LO_OPEN, REAL, .offset = GLOBAL(cascade.solidity) },
+    { .name = "blades", .unit = "", .meaning = "number of blades N",
+      .range = "an integer in [2, 100000], even when detuning is not 0", .nvalues = 1,
+      .flags = DT_PARAM_LINKED, .set = dt_param_set_int, .get = dt_param_get_int,
+      .offset = GLOBAL(cascade.blades), .lo = 2, .hi = DT_BLADES_MAX },
+    { .name = "detuning", .unit = "", .meaning = "alternate-spacing level epsilon (10% = 0.1)",
+      .range = "in [0, 1), at most 0.9 so that a pair's gap (1 - eps) S stays resolvable "
+               "(10% = 0.1)",
+      .nvalues = 1, .flags = DT_PARAM_LINKED | DT_LO_CLOSED | DT_HI_CLOSED,
+      .set = set_detuning, .get = dt_param_get_real, .offset = GLOBAL(cascade.detuning),
+      .lo = 0, .hi = DT_DETUNING_MAX },
+    { .name = "k", .unit = "", .meaning = "reduced frequency omega C / U (full chord)",
+      .range = "> 0, at most 20 (beyond, the chordwise grid cannot resolve the pressure waves)",
+      .nvalues = 1, .flags = DT_LO_OPEN | DT_HI_CLOSED, REAL, .offset = GLOBAL(k),
+      .lo = 0, .hi = DT_K_MAX },
+    { .name = "ea", .unit = "chord", .meaning = "elastic axis from the leading edge "
+      "(a = 2 ea - 1)", .nvalues = 1, .flags = DT_LO_CLOSED | DT_HI_CLOSED, REAL,
+      .offset = GLOBAL(ea), .lo = 0, .hi = 1 },
+    { .name = "xalpha", .unit = "semichords", .meaning = "CG offset behind the elastic axis",
+      .nvalues = 1, .flags = DT_PARAM_LINKED | DT_PARAM_PERSET, REAL,
+      .offset = PERSET(xalpha) },
+    { .name = "mu", .unit = "", .meaning = "mass ratio m / (pi rho b^2)", .nvalues = 1,
+      .flags = DT_PARAM_PERSET | DT_LO_OPEN, REAL, .offset = PERSET(mu) },
+    { .name = "ralpha", .unit = "semichords", .meaning = "radius of gyration about the "
+      "elastic axis", .nvalues = 1, .flags = DT_PARAM_LINKED | DT_PARAM_PERSET | DT_LO_OPEN,
+      REAL, .offset = PERSET(ralpha) },
+    { .name = "zeta", .unit = "", .meaning = "structural damping ratio, bending and torsion "
+      "(sets zetah, zetaa)", .nvalues = 1,
+      .flags = DT_PARAM_PERSET | DT_PARAM_ALIAS | DT_LO_CLOSED, .set = set_zeta,
+      .get = get_zeta },
+    { .name = "zetah", .unit = "", .meaning = "structural damping ratio in bending",
+      .nvalues = 1, .flags = DT_PARAM_PERSET | DT_LO_CLOSED, REAL, .offset = PERSET(zetah) },
+    { .name = "zetaa", .unit = "", .meaning = "structural damping ratio in torsion",
+      .nvalues = 1, .flags = DT_PARAM_PERSET | DT_LO_CLOSED, REAL, .offset = PERSET(zetaa) },
+    { .name = "ratio", .unit = "", .meaning = "bending / torsion natural frequency "
+      "omega_h / omega_alpha", .nvalues = 1, .flags = DT_PARAM_PERSET | DT_LO_OPEN, REAL,
+      .offset = PERSET(ratio) },
+    { .name = "wa", .unit = "", .meaning = "torsion frequency of the odd set / the even set's",
+      .nvalues = 1, .flags = DT_LO_OPEN, REAL, .offset = GLOBAL(wa) },
+    { .name = "krange", .unit = "", .meaning = "reduced-frequency range of the flutter "
+      "search: LO HI",
+      .range = "LO HI with 0 < LO < HI <= 20 (beyond 20 the chordwise grid cannot resolve "
+               "the waves)",
+      .nvalues = 2, .set = set_krange, .get = get_krange },
+    { .name = "resband", .unit = "", .meaning = "half-width in k of a resonance band",
+      .range = ">= 0, at most 1 (a band is the neighbourhood of one resonance)", .nvalues = 1,
+      .flags = DT_LO_CLOSED | DT_HI_CLOSED, REAL, .offset = GLOBAL(resband), .lo = 0,
+      .hi = DT_RESBAND_MAX },
+    { .name = "threads", .unit = "", .meaning = "worker threads of the flutter searches "
+      "(the results do not depend on it)",
+      .range = "an integer in [1, 256]; the default is the number of online cores",
+      .nvalues = 1, .flags = DT_PARAM_SESSION, .set = dt_param_set_int,
+      .get = dt_param_get_int, .offset = GLOBAL(threads), .lo = 1, .hi = DT_THREADS_MAX },
+    { .name = "format", .unit = "", .meaning = "how tables print: table (aligned) or csv",
+      .range = "table or csv", .nvalues = 1, .set = dt_param_set_word,
+      .get = dt_param_get_word, .offset = GLOBAL(format), .choices = format_words },
     DT_PLOT_PARAMS   /* plot settings: terminal, size, output, title, xlabel, ylabel */
 };
 

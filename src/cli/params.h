@@ -1,12 +1,13 @@
 /* params.h — every parameter of a session, in one struct (dt_params), and the
  * one table (dt_param_table) that set, show, save, tab completion, help and
  * the explorer all read.  To add a parameter: a field in dt_params, a default
- * in dt_params_default(), a line in the table in params.c (a generic real
- * number needs no code; anything else gives a set and a get function), and
- * a cross-check in dt_params_check() (and DT_PARAM_LINKED on every parameter
- * it involves) if it constrains other parameters; then its line in
- * man/detune.1 (PARAMETERS) and its field in same_params() of
- * tests/test_commands.c. */
+ * in dt_params_default(), a line in the table in params.c (a real number, an
+ * integer or a word from a list needs no code: the generic setters and
+ * getters below read its bounds or its choices from the line; anything else
+ * gives a set and a get function), and a cross-check in dt_params_check()
+ * (and DT_PARAM_LINKED on every parameter it involves) if it constrains
+ * other parameters; then its line in man/detune.1 (PARAMETERS) and its
+ * field in same_params() of tests/test_commands.c. */
 #ifndef DT_PARAMS_H
 #define DT_PARAMS_H
 
@@ -36,6 +37,12 @@ enum { DT_FORMAT_TABLE = 0, DT_FORMAT_CSV = 1 };
 #define DT_DETUNING_MAX 0.9
 #define DT_K_MAX 20.0
 #define DT_RESBAND_MAX 1.0
+/*   DT_BLADES_MAX    N <= 100000: a rotor has tens of blades; more is a
+ *                    typing mistake, and every search works per phase;
+ *   DT_THREADS_MAX   threads <= 256: more workers than the phases of a
+ *                    rotor of a few dozen blades only wait. */
+#define DT_BLADES_MAX 100000
+#define DT_THREADS_MAX 256
 
 /* ---- plot settings: sizes ---- */
 /* Longest plot text (title, labels, output file name) in bytes — the plot
@@ -73,6 +80,9 @@ typedef struct {
                               * gamma_h = set[s].ratio * gamma_alpha */
     double krange[2];        /* reduced-frequency range of the flutter search */
     double resband;          /* half-width in k of a resonance band */
+    int threads;             /* worker threads of the flutter searches
+                              * (dt_flutter_opts.threads); default: the
+                              * online cores (dt_online_cores) */
     int format;              /* DT_FORMAT_TABLE or DT_FORMAT_CSV */
     /* ---- plot settings (params.c "plot settings" block; cmd_plot.c) ---- */
     int plot_terminal;       /* index into the terminal words (auto, qt, ...,
@@ -87,6 +97,10 @@ typedef struct {
 
 /* The defaults: Cascade B and the seed's typical section. */
 void dt_params_default(dt_params *p);
+
+/* The number of online cores (at least 1, at most DT_THREADS_MAX): the
+ * default of threads. */
+int dt_online_cores(void);
 
 /* Derive what follows from the user's values (cascade.stagger) and check the
  * constraints between parameters (the cascade against the theory's domain,
@@ -120,6 +134,9 @@ enum {
     DT_PARAM_PLOT = 1u << 3,     /* a plot setting (terminal, title, ...): not
                                   * part of the rotor, so the explorer leaves
                                   * it out */
+    DT_PARAM_SESSION = 1u << 8,  /* how the session computes (threads), not what:
+                                  * not part of the rotor either, so the
+                                  * explorer leaves it out */
     /* bounds of a generic real parameter */
     DT_LO_OPEN = 1u << 4,        /* value > lo */
     DT_LO_CLOSED = 1u << 5,      /* value >= lo */
@@ -137,9 +154,14 @@ struct dt_param {
     dt_param_set_fn *set;
     dt_param_get_fn *get;
     size_t offset;               /* generic real: offsetof the double in
-                                  * dt_params, or in dt_blade_set if PERSET */
-    double lo, hi;               /* generic real: the bounds (see flags) */
-    const char *const *choices;  /* word-valued: the words, NULL-terminated */
+                                  * dt_params, or in dt_blade_set if PERSET;
+                                  * generic integer, word or text: offsetof
+                                  * its field in dt_params */
+    double lo, hi;               /* generic real: the bounds (see flags);
+                                  * generic integer: the closed range */
+    const char *const *choices;  /* word-valued: the words, NULL-terminated;
+                                  * the field is the index of the word */
+    const char *empty;           /* text: what '' means, for show */
 };
 
 extern const dt_param dt_param_table[];
@@ -163,8 +185,14 @@ const char *dt_param_show(const dt_param *prm, const dt_params *p, char *buf, si
 extern const char *const dt_plot_terminal_words[];
 /* ---- end of plot settings ---- */
 
-/* Generic setters and getters, usable in new table lines. */
+/* Generic setters and getters, usable in new table lines: a real number
+ * within the line's bounds (per blade set with DT_PARAM_PERSET), an int in
+ * [lo, hi], and a word of the line's choices (an int field indexing them). */
 dt_param_set_fn dt_param_set_real;
 dt_param_get_fn dt_param_get_real;
+dt_param_set_fn dt_param_set_int;
+dt_param_get_fn dt_param_get_int;
+dt_param_set_fn dt_param_set_word;
+dt_param_get_fn dt_param_get_word;
 
 #endif

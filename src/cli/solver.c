@@ -89,6 +89,7 @@ void dt_session_flutter_opts(const struct dt_session *s, dt_flutter_opts *o)
     o->klo = s->p.krange[0];
     o->khi = s->p.krange[1];
     o->resband = s->p.resband;
+    o->threads = s->p.threads;
 }
 
 void dt_session_solver_free(struct dt_session *s)

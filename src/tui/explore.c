@@ -494,10 +494,11 @@ int dt_explore(struct dt_session *s)
     dt_view *v = &x.view;
     /* Every parameter of the table that has a number to explore: not the
      * aliases (zeta), not the word-valued ones (format), not the plot
-     * settings (title, size, ...). */
+     * settings (title, size, ...) nor how the session computes (threads). */
     for (int i = 0; i < dt_param_count && v->nrows < DT_VIEW_MAXROWS; i++) {
         const dt_param *prm = &dt_param_table[i];
-        if (!(prm->flags & (DT_PARAM_ALIAS | DT_PARAM_PLOT)) && !prm->choices)
+        if (!(prm->flags & (DT_PARAM_ALIAS | DT_PARAM_PLOT | DT_PARAM_SESSION)) &&
+            !prm->choices)
             v->row[v->nrows++] = prm;
     }
     v->p = &s->p;
