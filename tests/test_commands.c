@@ -5,12 +5,15 @@
  * numbers and lines are parsed strictly, and completion offers what the
  * tables hold. */
 #include <math.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli/commands.h"
 #include "cli/complete.h"
+#include "cli/figures.h"
+#include "cli/match.h"
 #include "cli/suggest.h"
 #include "cli/params.h"
 #include "cli/parse.h"
@@ -404,8 +407,11 @@ static void test_completion(void)
     ok(has(v, "detuning"), "help offers topics and parameters");
     dt_strv_free(v);
     v = dt_complete(&S, "plot ", "", &files);
-    ok(count(v) == 4 && has(v, "aero") && has(v, "locus") && has(v, "kf") && has(v, "pressure"),
-       "'plot ' offers the four figures");
+    int every = count(v) == (int)dt_figure_names.count;
+    for (size_t i = 0; i < dt_figure_names.count; i++)
+        every = every && has(v, dt_figures[i].name);
+    ok(every && has(v, "aero") && has(v, "locus") && has(v, "kf") && has(v, "pressure"),
+       "'plot ' offers every figure of dt_figures[] (aero, locus, kf, pressure among them)");
     dt_strv_free(v);
     v = dt_complete(&S, "plot kf ", "", &files);
     ok(has(v, "detuned") && has(v, "alone") && has(v, "main") && !files,
@@ -417,6 +423,39 @@ static void test_completion(void)
     v = dt_complete(&S, "p lo ", "t", &files);
     ok(count(v) == 1 && has(v, "torsion"), "'p lo t' (abbreviated) completes to torsion");
     dt_strv_free(v);
+}
+
+/* One rule names a row of every table (match.h): the full name wins, else a
+ * prefix at least as long as the row's abbreviation that no other row
+ * accepts. */
+static void test_match(void)
+{
+    typedef struct { const char *name, *abbrev; } row;
+    static const row rows[] = {
+        { "exit", "exit" }, { "explore", "exp" }, { "set", "se" }, { "show", "sh" },
+    };
+    const dt_names t = { rows, 4, sizeof rows[0], offsetof(row, name),
+                         offsetof(row, abbrev) };
+    ok(dt_match(&t, "exit") == 0 && dt_match(&t, "exp") == 1 && dt_match(&t, "se") == 2 &&
+       dt_match(&t, "explore") == 1,
+       "a name, or a prefix as long as its abbreviation, names its row");
+    ok(dt_match(&t, "exi") == DT_MATCH_SHORT && dt_match(&t, "s") == DT_MATCH_SHORT &&
+       dt_match(&t, "x") == DT_MATCH_NONE && dt_match(&t, "") == DT_MATCH_NONE,
+       "shorter than the abbreviation: too short; no name begins with it: none");
+    const dt_names any = { rows, 4, sizeof rows[0], offsetof(row, name),
+                           DT_MATCH_ANY_PREFIX };
+    ok(dt_match(&any, "ex") == DT_MATCH_AMBIGUOUS && dt_match(&any, "sh") == 3 &&
+       dt_match(&any, "e") == DT_MATCH_AMBIGUOUS,
+       "without abbreviations any prefix one row has names it; a shared one is ambiguous");
+    char err[300];
+    const dt_param *z = dt_param_find("zeta", err, sizeof err);
+    ok(z && strcmp(z->name, "zeta") == 0 && !dt_param_find("ze", err, sizeof err) &&
+       strstr(err, "ambiguous"),
+       "parameters by the same rule: zeta is zeta (not zetah), ze is ambiguous: %s", err);
+    int l = dt_match(&dt_figure_names, "l"), k = dt_match(&dt_figure_names, "k");
+    ok(l >= 0 && strcmp(dt_figures[l].name, "locus") == 0 && k >= 0 &&
+       strcmp(dt_figures[k].name, "kf") == 0,
+       "figures by the same rule: l is locus, k is kf");
 }
 
 /* "did you mean": one edit-distance helper for commands, parameters, values. */
@@ -441,7 +480,7 @@ static void test_suggestions(void)
 
 int main(void)
 {
-    tap_plan(125);    /* every test below, fixed: one that drops out fails the plan */
+    tap_plan(130);    /* every test below, fixed: one that drops out fails the plan */
     start();
     test_command_table();
     test_param_table();
@@ -451,6 +490,7 @@ int main(void)
     test_parsing();
     test_completion();
     test_suggestions();
+    test_match();
     dt_session_free(&S);
     fclose(S.out);
     fclose(S.err);

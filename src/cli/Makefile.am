@@ -11,11 +11,16 @@ libdetunecli_la_SOURCES = \
 	complete.c \
 	datadir.h \
 	datadir.c \
+	figures.h \
 	help.h \
+	match.h \
+	match.c \
 	params.h \
 	params.c \
 	parse.h \
 	parse.c \
+	progress.h \
+	progress.c \
 	repl.h \
 	repl.c \
 	run.h \

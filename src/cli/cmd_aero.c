@@ -64,7 +64,7 @@ int cmd_aero(struct dt_session *s, int argc, char **argv)
                 return dt_error(s, "aero: %s", err);
             }
         } else {
-            beta[i] = 360.0 * i / c->blades;
+            beta[i] = dt_phase_deg(1, i, c->blades);
         }
     }
     dt_aero *a = dt_session_solver(s);
@@ -163,7 +163,7 @@ int cmd_influence(struct dt_session *s, int argc, char **argv)
     dt_table t;
     dt_table_begin(&t, s, notes ? 7 : 6, hdr);
     for (int r = 0; r < nphi; r++) {
-        double deg = 720.0 * r / c->blades;
+        double deg = dt_phase_deg(2, r, c->blades);
         int res = mark[r];
         for (int on = 0; on < 2; on++)
             for (int q = 0; q < 4; q++)

@@ -14,11 +14,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli/commands.h"
 #include "cli/parse.h"
+#include "cli/progress.h"
 #include "cli/run.h"
 #include "cli/session.h"
 #include "cli/suggest.h"
@@ -37,7 +37,7 @@ static const char *type_name(int type)
 /* Phase r of the problem in degrees (beta tuned, Phi alternate). */
 static double phase_deg(const dt_flutter_problem *p, int r)
 {
-    return 360.0 * p->per * r / p->cascade.blades;
+    return dt_phase_deg(p->per, r, p->cascade.blades);
 }
 
 static const char *rotor_words(const dt_flutter_problem *p)
@@ -49,79 +49,6 @@ static const char *rotor_words(const dt_flutter_problem *p)
 static const char *model_words(int sdof)
 {
     return sdof ? "SDOF torsion" : "coupled bending-torsion";
-}
-
-/* ------------------------------------------------- progress and Ctrl-C */
-
-/* What a long command shows while it runs: nothing during its first second,
- * then one line on stderr rewritten with \r — only when stderr is a terminal
- * (a log file gets no progress lines). */
-typedef struct {
-    struct dt_session *s;
-    const char *what;      /* the command: "sweep", "compare", "flutter" */
-    int done, total;       /* ratios completed and planned (total 0: one search) */
-    double t0;
-    int tty;
-    int shown;             /* length of the line on the terminal, 0 if none */
-    char last[64];
-} progress_ctx;
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-static void progress_start(progress_ctx *pc, struct dt_session *s, const char *what, int total)
-{
-    memset(pc, 0, sizeof *pc);
-    pc->s = s;
-    pc->what = what;
-    pc->total = total;
-    pc->t0 = now();
-    pc->tty = isatty(fileno(s->err));
-}
-
-static int hook_interrupt(void *ctx)
-{
-    const progress_ctx *pc = ctx;
-    return pc->s->interrupt && *pc->s->interrupt;
-}
-
-static void hook_progress(void *ctx, double fraction)
-{
-    progress_ctx *pc = ctx;
-    if (!pc->tty || now() - pc->t0 < 1.0)
-        return;
-    char line[64];
-    if (pc->total > 0)
-        snprintf(line, sizeof line, "%s: %d/%d ratios", pc->what, pc->done, pc->total);
-    else
-        snprintf(line, sizeof line, "%s: %.0f%%", pc->what, 100 * fraction);
-    if (pc->shown && strcmp(line, pc->last) == 0)
-        return;
-    fflush(pc->s->out);
-    fprintf(pc->s->err, "\r%-*s", pc->shown, line);
-    fflush(pc->s->err);
-    pc->shown = (int)strlen(line) > pc->shown ? (int)strlen(line) : pc->shown;
-    snprintf(pc->last, sizeof pc->last, "%s", line);
-}
-
-/* Wipe the progress line before the results print. */
-static void progress_end(progress_ctx *pc)
-{
-    if (pc->shown) {
-        fprintf(pc->s->err, "\r%*s\r", pc->shown, "");
-        fflush(pc->s->err);
-    }
-    pc->shown = 0;
-}
-
-static dt_flutter_hooks hooks_of(progress_ctx *pc)
-{
-    dt_flutter_hooks h = { hook_interrupt, hook_progress, pc };
-    return h;
 }
 
 /* ---------------------------------------------------------------- modes */
@@ -328,12 +255,12 @@ int cmd_flutter(struct dt_session *s, int argc, char **argv)
         return 1;
     dt_flutter_opts o;
     dt_session_flutter_opts(s, &o);
-    progress_ctx pc;
-    progress_start(&pc, s, "flutter", 0);
-    dt_flutter_hooks h = hooks_of(&pc);
+    dt_progress pc;
+    dt_progress_start(&pc, s, "flutter", 0, NULL);
+    dt_flutter_hooks h = dt_progress_hooks(&pc);
     dt_flutter_result res;
     dt_status st = dt_flutter_search(&p, &o, &h, &res);
-    progress_end(&pc);
+    dt_progress_end(&pc);
     if (st == DT_EINTERRUPT)
         return dt_error(s, "flutter: interrupted");
     if (st != DT_OK)
@@ -376,9 +303,9 @@ static int run_ratios(struct dt_session *s, const char *cmd, const dt_flutter_pr
                       dt_flutter_result *sdof, int *done)
 {
     *done = 0;
-    progress_ctx pc;
-    progress_start(&pc, s, cmd, n);
-    dt_flutter_hooks h = hooks_of(&pc);
+    dt_progress pc;
+    dt_progress_start(&pc, s, cmd, n, "ratios");
+    dt_flutter_hooks h = dt_progress_hooks(&pc);
     dt_status st = DT_OK;
     if (sdof) {
         dt_flutter_problem q = *p;
@@ -390,12 +317,12 @@ static int run_ratios(struct dt_session *s, const char *cmd, const dt_flutter_pr
         for (int set = 0; set < 2; set++)
             q.structure.set[set].gamma_h = rows[i].ratio * q.structure.set[set].gamma_a;
         pc.done = i;
-        hook_progress(&pc, 0);
+        dt_progress_show(&pc, 0);
         st = dt_flutter_search(&q, o, &h, &rows[i].coupled);
         if (st == DT_OK)
             *done = i + 1;
     }
-    progress_end(&pc);
+    dt_progress_end(&pc);
     if (st == DT_EINTERRUPT)
         return -1;
     if (st != DT_OK) {

@@ -12,6 +12,7 @@
  * here is ever passed to gnuplot as a command. */
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,8 +20,10 @@
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "cli/figures.h"
 #include "cli/params.h"
 #include "cli/parse.h"
+#include "cli/progress.h"
 #include "cli/session.h"
 #include "cli/locus.h"
 #include "cli/solver.h"
@@ -53,8 +56,7 @@ static void on_output(void *ctx, const char *text, size_t len)
 /* Ctrl-C at the prompt (s->interrupt) also stops a wait on gnuplot. */
 static int plot_interrupted(void *ctx)
 {
-    const struct dt_session *s = ctx;
-    return s->interrupt && *s->interrupt;
+    return dt_interrupted(ctx);
 }
 
 /* The session's plotter, made on first use; NULL after reporting. */
@@ -129,49 +131,6 @@ static int plot_result(struct dt_session *s, const char *what, dt_plot_status st
 }
 
 /* ---- what every figure shares ---- */
-
-/* 1 when Ctrl-C was pressed at the prompt during this command. */
-static int stop_requested(const struct dt_session *s)
-{
-    return s->interrupt && *s->interrupt;
-}
-
-/* The context of the core's hooks (dt_flutter_hooks) for a long figure:
- * the session to poll for Ctrl-C, and a percentage on the terminal while it
- * is computed at the prompt (never in batch runs, whose stderr is for
- * messages). */
-typedef struct {
-    struct dt_session *s;
-    const char *what;
-    int shown;            /* last percentage printed, -1 none */
-    double base, span;    /* this computation's share of the figure's work */
-} progress_line;
-
-static int on_interrupt(void *ctx)
-{
-    const progress_line *pl = ctx;
-    return stop_requested(pl->s);
-}
-
-static void on_progress(void *ctx, double done)
-{
-    progress_line *pl = ctx;
-    int pc = (int)(100 * (pl->base + pl->span * done));
-    if (!pl->s->interrupt || !isatty(fileno(pl->s->err)) || pc == pl->shown)
-        return;
-    pl->shown = pc;
-    fprintf(pl->s->err, "\rplot %s: %3d%% (Ctrl-C stops)", pl->what, pc);
-    fflush(pl->s->err);
-}
-
-static void progress_done(progress_line *pl)
-{
-    if (pl->shown >= 0) {
-        fprintf(pl->s->err, "\r%*s\r", 40, "");
-        fflush(pl->s->err);
-        pl->shown = -1;
-    }
-}
 
 static int is_cascade_b(const dt_cascade *c)
 {
@@ -251,11 +210,9 @@ static int range_args(struct dt_session *s, const char *cmd, char **argv, double
     return 0;
 }
 
-/* " (did you mean 'W'?)" for a word that is none of words, "" when none is
- * close; in buf. */
-static const char *did_you_mean(const char *word, const char *const *words, char *buf, size_t len)
+/* " (did you mean 'BEST'?)" in buf, or "" when best is NULL (nothing close). */
+static const char *did_you_mean(const char *best, char *buf, size_t len)
 {
-    const char *best = dt_suggest_among(word, words);
     buf[0] = '\0';
     if (best)
         snprintf(buf, len, " (did you mean '%s'?)", best);
@@ -300,7 +257,7 @@ static int draw_aero(struct dt_session *s, dt_plot_aero_panels panels, const cha
     for (int d = 0; d <= 360; d++)
         beta[n++] = d;
     for (int r = 0; r < c->blades; r++)
-        beta[n++] = 360.0 * r / c->blades;
+        beta[n++] = dt_phase_deg(1, r, c->blades);
     for (int i = 0; i < nres; i++)
         for (int j = 0; j < 3; j++)
             for (int side = -1; side <= 1; side += 2) {
@@ -316,7 +273,7 @@ static int draw_aero(struct dt_session *s, dt_plot_aero_panels panels, const cha
     n = m;
     int rc = 0, kept = 0;
     for (int i = 0; i < n && !rc; i++) {
-        if (stop_requested(s)) {
+        if (dt_interrupted(s)) {
             rc = dt_error(s, "plot aero: interrupted");
             break;
         }
@@ -365,7 +322,7 @@ static int plot_aero(struct dt_session *s, int argc, char **argv)
             char shown[80], hint[80];
             return dt_error(s, "plot aero: '%s' is not lift, moment or all%s",
                             dt_printable(argv[0], shown, sizeof shown),
-                            did_you_mean(argv[0], words, hint, sizeof hint));
+                            did_you_mean(dt_suggest_among(argv[0], words), hint, sizeof hint));
         }
     }
     double eps = s->p.cascade.detuning;
@@ -415,12 +372,13 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
         free(k);
         return 1;
     }
-    progress_line pl = { s, "locus", -1, 0, 1 };
-    dt_flutter_hooks h = { on_interrupt, on_progress, &pl };
+    dt_progress pl;
+    dt_progress_start(&pl, s, "plot locus", 0, NULL);
+    dt_flutter_hooks h = dt_progress_hooks(&pl);
     dt_plot_locus_point *pt = NULL;
     int n = 0, at = 0, rc = 0;
     dt_status lst = dt_locus_points(&p, nk, k, only, &h, &pt, &n, &at);
-    progress_done(&pl);
+    dt_progress_end(&pl);
     if (lst != DT_OK)
         rc = lst == DT_EINTERRUPT ? dt_error(s, "plot locus: interrupted")
            : lst == DT_ENOMEM    ? dt_error(s, "out of memory")
@@ -502,7 +460,7 @@ static void kf_gaps(struct dt_session *s, const char *name, const double *ratio,
 
 /* Sweep the session's rotor with its detuning replaced by eps. */
 static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ratio,
-                       int use_main, kf_rotor *out, progress_line *pl)
+                       int use_main, kf_rotor *out, dt_progress *pl)
 {
     double saved = s->p.cascade.detuning;
     s->p.cascade.detuning = eps;
@@ -514,10 +472,10 @@ static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ra
     if (!rc) {
         dt_flutter_opts o;
         dt_session_flutter_opts(s, &o);
-        dt_flutter_hooks h = { on_interrupt, on_progress, pl };
+        dt_flutter_hooks h = dt_progress_hooks(pl);
         dt_status st = dt_flutter_sweep_ratio(&p, &o, &h, n, ratio, rows, NULL);
         if (st != DT_OK) {
-            progress_done(pl);
+            dt_progress_end(pl);
             rc = st == DT_EINTERRUPT ? dt_error(s, "plot kf: interrupted")
                                      : dt_error(s, "plot kf: the flutter search failed: %s",
                                                 dt_strerror(st));
@@ -550,7 +508,7 @@ static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ra
                                p0->iv[0].type != b->iv[0].type);
             }
         }
-        progress_done(pl);
+        dt_progress_end(pl);
         kf_gaps(s, out->name[0], ratio, rows, n, use_main, 0);
         kf_gaps(s, out->name[1], ratio, rows, n, use_main, 1);
     }
@@ -653,7 +611,7 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
             free(ratio);
             return dt_error(s, "plot kf: unexpected '%s'%s; usage: plot kf [FROM TO STEP] "
                             "[detuned EPS|alone] [main] [seed FILE]", dt_printable(argv[i], shown, sizeof shown),
-                            did_you_mean(argv[i], words, hint, sizeof hint));
+                            did_you_mean(dt_suggest_among(argv[i], words), hint, sizeof hint));
         }
     }
     if (alone && !isnan(other)) {
@@ -685,7 +643,8 @@ static int plot_kf(struct dt_session *s, int argc, char **argv)
     double *seed_r[2] = { buf + (size_t)n * 4, buf + (size_t)n * 4 + SEED_MAX };
     double *seed_k[2] = { seed_r[1] + SEED_MAX, seed_r[1] + 2 * SEED_MAX };
     int nseed[2] = { 0, 0 };
-    progress_line pl = { s, "kf", -1, 0, 1 };
+    dt_progress pl;
+    dt_progress_start(&pl, s, "plot kf", 0, NULL);
     int rc = 0;
     for (int j = 0; j < nrot && !rc; j++) {
         rot[j].eps = j == 0 ? eps : other;
@@ -775,7 +734,7 @@ static int plot_pressure(struct dt_session *s, int argc, char **argv)
             char hint[80];
             return dt_error(s, "plot pressure: unexpected '%s'%s; usage: plot pressure [PHASE] "
                             "[even|odd]", dt_printable(argv[i], shown, sizeof shown),
-                            did_you_mean(argv[i], words, hint, sizeof hint));
+                            did_you_mean(dt_suggest_among(argv[i], words), hint, sizeof hint));
         }
     }
     double k = s->p.k;
@@ -841,32 +800,33 @@ static int plot_pressure(struct dt_session *s, int argc, char **argv)
 
 /* ---- the command ---- */
 
-static const struct {
-    const char *name;
-    int (*draw)(struct dt_session *, int, char **);
-} figures[] = {
-    { "aero", plot_aero }, { "locus", plot_locus }, { "kf", plot_kf },
-    { "pressure", plot_pressure },
+const dt_figure dt_figures[] = {
+    { "aero", plot_aero, "lift moment all", "" },
+    { "locus", plot_locus, "bending torsion", "" },
+    { "kf", plot_kf, "detuned alone main", "seed" },
+    { "pressure", plot_pressure, "even odd", "" },
+};
+
+const dt_names dt_figure_names = {
+    dt_figures, sizeof dt_figures / sizeof dt_figures[0], sizeof dt_figures[0],
+    offsetof(dt_figure, name), DT_MATCH_ANY_PREFIX
 };
 
 int cmd_plot(struct dt_session *s, int argc, char **argv)
 {
-    static const char usage[] = "usage: plot aero|locus|kf|pressure [ARGS] (help plot)";
+    char names[200], usage[300];
+    snprintf(usage, sizeof usage, "usage: plot %s [ARGS] (help plot)",
+             dt_names_join(&dt_figure_names, "|", names, sizeof names));
     if (argc < 2)
         return dt_error(s, "%s", usage);
-    size_t n = strlen(argv[1]);
-    int hit = -1, hits = 0;
-    for (int i = 0; i < (int)(sizeof figures / sizeof figures[0]); i++)
-        if (n > 0 && strncmp(figures[i].name, argv[1], n) == 0) {
-            hit = i;
-            hits++;
-        }
-    if (hits != 1) {
-        static const char *const words[] = { "aero", "locus", "kf", "pressure", NULL };
+    int hit = dt_match(&dt_figure_names, argv[1]);
+    if (hit < 0) {
         char shown[80], hint[80];
-        return dt_error(s, "plot: unknown figure '%s'%s; %s",
+        return dt_error(s, "plot: %s figure '%s'%s; %s",
+                        hit == DT_MATCH_AMBIGUOUS ? "ambiguous" : "unknown",
                         dt_printable(argv[1], shown, sizeof shown),
-                        did_you_mean(argv[1], words, hint, sizeof hint), usage);
+                        did_you_mean(dt_match_suggest(&dt_figure_names, argv[1]), hint,
+                                     sizeof hint), usage);
     }
     /* data FILE, anywhere after the figure: the figure's numbers as CSV
      * too (plot.h); the other words go to the figure. */
@@ -876,9 +836,9 @@ int cmd_plot(struct dt_session *s, int argc, char **argv)
         if (strcmp(argv[i], "data") == 0) {
             if (i + 1 >= argc || !argv[i + 1][0])
                 return dt_error(s, "plot %s: data needs a FILE (the CSV file to write)",
-                                figures[hit].name);
+                                dt_figures[hit].name);
             if (data)
-                return dt_error(s, "plot %s: data given twice", figures[hit].name);
+                return dt_error(s, "plot %s: data given twice", dt_figures[hit].name);
             data = argv[++i];
             continue;
         }
@@ -895,9 +855,9 @@ int cmd_plot(struct dt_session *s, int argc, char **argv)
     char err[1024] = "";
     dt_plot_status st = dt_plot_prepare(pl, &ps, err, sizeof err);
     if (st != DT_PLOT_OK)
-        return plot_result(s, figures[hit].name, st, err);
+        return plot_result(s, dt_figures[hit].name, st, err);
     s->plot_data = data;
-    int rc = figures[hit].draw(s, argc - 2, argv + 2);
+    int rc = dt_figures[hit].draw(s, argc - 2, argv + 2);
     s->plot_data = NULL;
     return rc;
 }

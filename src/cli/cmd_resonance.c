@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/parse.h"
 #include "cli/session.h"
+#include "cli/solver.h"
 #include "cli/table.h"
 
 /* The rotor's phases: per blades per period, nphase phases 360 per r / N. */
@@ -16,11 +17,6 @@ static void rotor_phases(const dt_cascade *c, int *per, int *nphase)
 {
     *per = c->detuning == 0.0 ? 1 : 2;
     *nphase = c->blades / *per;
-}
-
-static double phase_deg(int r, int per, int blades)
-{
-    return 360.0 * per * r / blades;
 }
 
 /* Every rotor phase with each of its resonance k inside krange. */
@@ -37,7 +33,7 @@ static int phase_table(struct dt_session *s)
     dt_table_begin(&t, s, 2, (const char *const[]){ "phase_deg", "k_res" });
     int rows = 0;
     for (int r = 0; r < nphase; r++) {
-        double deg = phase_deg(r, per, c->blades);
+        double deg = dt_phase_deg(per, r, c->blades);
         double rad = 2.0 * M_PI * per * r / c->blades;
         int n = dt_resonance_k(c, per, rad, hi, NULL, 0);
         if (n <= 0)

@@ -2,12 +2,13 @@
  * handler of quit/exit. */
 #include "cli/commands.h"
 
+#include <stddef.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cli/parse.h"
 #include "cli/session.h"
-#include "cli/suggest.h"
+#include "cli/match.h"
 
 const dt_command dt_commands[] = {
 #define DT_COMMAND(name, abbrev, synopsis, summary, handler, complete) \
@@ -18,31 +19,23 @@ const dt_command dt_commands[] = {
 
 const int dt_command_count = (int)(sizeof dt_commands / sizeof dt_commands[0]);
 
+static const dt_names command_names = {
+    dt_commands, sizeof dt_commands / sizeof dt_commands[0], sizeof dt_commands[0],
+    offsetof(dt_command, name), offsetof(dt_command, abbrev)
+};
+
 const dt_command *dt_command_find(const char *word, char *err, size_t len)
 {
-    size_t n = strlen(word);
-    int prefix_of = 0;
-    for (int i = 0; i < dt_command_count; i++) {
-        const dt_command *c = &dt_commands[i];
-        if (n == 0 || strncmp(c->name, word, n) != 0)
-            continue;
-        if (n >= strlen(c->abbrev))
-            return c;
-        prefix_of++;
-    }
+    int i = dt_match(&command_names, word);
+    if (i >= 0)
+        return &dt_commands[i];
     char shown[80];
     dt_printable(word, shown, sizeof shown);
-    if (prefix_of) {
-        size_t o = (size_t)snprintf(err, len, "'%s' is too short to name one command:", shown);
-        for (int i = 0; i < dt_command_count && o < len; i++)
-            if (strncmp(dt_commands[i].name, word, n) == 0)
-                o += (size_t)snprintf(err + o, len - o, " %s", dt_commands[i].name);
+    if (i == DT_MATCH_SHORT || i == DT_MATCH_AMBIGUOUS) {
+        snprintf(err, len, "'%s' is too short to name one command:", shown);
+        dt_match_candidates(&command_names, word, err, len);
     } else {
-        dt_suggest g;
-        dt_suggest_init(&g, word);
-        for (int i = 0; i < dt_command_count; i++)
-            dt_suggest_offer(&g, dt_commands[i].name);
-        const char *best = dt_suggest_best(&g);
+        const char *best = dt_match_suggest(&command_names, word);
         if (best)
             snprintf(err, len, "unknown command '%s' (did you mean '%s'? type 'help' for the list)",
                      shown, best);

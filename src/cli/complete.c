@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "cli/commands.h"
+#include "cli/figures.h"
 #include "cli/help.h"
 #include "cli/params.h"
 #include "cli/parse.h"
@@ -80,17 +81,9 @@ static void complete_set(dt_strv *a, int argc, char **argv, const char *text)
     offer_params(a, text);
 }
 
-/* After `plot`: the figure, then the words of that figure (a FILE after
- * the words that take one).  words[0] is "plot". */
-static const struct {
-    const char *figure, *words, *file_words;
-} plot_words[] = {
-    { "aero", "lift moment all", "data" },
-    { "locus", "bending torsion", "data" },
-    { "kf", "detuned alone main", "seed data" },
-    { "pressure", "even odd", "data" },
-};
-
+/* After `plot`: the figure (dt_figures[]), then the words of that figure,
+ * `data` (every figure's), and a file name after the words that take one.
+ * words[0] is "plot". */
 static void complete_words(dt_strv *a, const char *list, const char *text);
 
 static int has_word(const char *list, const char *word)
@@ -104,28 +97,23 @@ static int has_word(const char *list, const char *word)
 
 static void complete_plot(dt_strv *a, int argc, char **argv, const char *text, int *files)
 {
-    int nfig = (int)(sizeof plot_words / sizeof plot_words[0]);
     if (argc == 1) {
-        for (int i = 0; i < nfig; i++)
-            offer(a, text, plot_words[i].figure);
+        for (size_t i = 0; i < dt_figure_names.count; i++)
+            offer(a, text, dt_figures[i].name);
         return;
     }
-    size_t n = strlen(argv[1]);
-    int hit = -1, hits = 0;
-    for (int i = 0; i < nfig; i++)
-        if (n > 0 && strncmp(plot_words[i].figure, argv[1], n) == 0) {
-            hit = i;
-            hits++;
-        }
-    if (hits != 1)
+    int hit = dt_match(&dt_figure_names, argv[1]);
+    if (hit < 0)
         return;
-    if (argc > 2 && plot_words[hit].file_words[0] &&
-        has_word(plot_words[hit].file_words, argv[argc - 1])) {
+    const dt_figure *f = &dt_figures[hit];
+    const char *last = argv[argc - 1];
+    if (argc > 2 && (strcmp(last, "data") == 0 || has_word(f->file_words, last))) {
         *files = 1;
         return;
     }
-    complete_words(a, plot_words[hit].words, text);
-    complete_words(a, plot_words[hit].file_words, text);
+    complete_words(a, f->words, text);
+    complete_words(a, f->file_words, text);
+    offer(a, text, "data");
 }
 
 static void complete_words(dt_strv *a, const char *list, const char *text)

@@ -2,6 +2,7 @@
  * functions that set and print each value.  set, show, save, completion and
  * help are all driven from dt_param_table below. */
 #include "cli/params.h"
+#include "cli/match.h"
 #include "cli/suggest.h"
 
 #include <math.h>
@@ -596,41 +597,28 @@ const dt_param dt_param_table[] = {
 
 const int dt_param_count = (int)(sizeof dt_param_table / sizeof dt_param_table[0]);
 
+static const dt_names param_names = {
+    dt_param_table, sizeof dt_param_table / sizeof dt_param_table[0], sizeof dt_param_table[0],
+    offsetof(dt_param, name), DT_MATCH_ANY_PREFIX
+};
+
 const dt_param *dt_param_find(const char *name, char *err, size_t len)
 {
-    const dt_param *hit = NULL;
-    int hits = 0;
-    size_t n = strlen(name);
-    for (int i = 0; i < dt_param_count; i++) {
-        const dt_param *prm = &dt_param_table[i];
-        if (strcmp(prm->name, name) == 0)
-            return prm;
-        if (n > 0 && strncmp(prm->name, name, n) == 0) {
-            hit = prm;
-            hits++;
-        }
-    }
+    int i = dt_match(&param_names, name);
+    if (i >= 0)
+        return &dt_param_table[i];
     char shown[80];
-    if (hits == 1)
-        return hit;
-    if (hits > 1) {
-        size_t o = (size_t)snprintf(err, len, "ambiguous parameter '%s': it begins",
-                                    dt_printable(name, shown, sizeof shown));
-        for (int i = 0; i < dt_param_count && o < len; i++)
-            if (strncmp(dt_param_table[i].name, name, n) == 0)
-                o += (size_t)snprintf(err + o, len - o, " %s", dt_param_table[i].name);
+    dt_printable(name, shown, sizeof shown);
+    if (i == DT_MATCH_AMBIGUOUS) {
+        snprintf(err, len, "ambiguous parameter '%s': it begins", shown);
+        dt_match_candidates(&param_names, name, err, len);
     } else {
-        dt_suggest g;
-        dt_suggest_init(&g, name);
-        for (int i = 0; i < dt_param_count; i++)
-            dt_suggest_offer(&g, dt_param_table[i].name);
-        const char *best = dt_suggest_best(&g);
+        const char *best = dt_match_suggest(&param_names, name);
         if (best)
             snprintf(err, len, "unknown parameter '%s' (did you mean '%s'? type 'help set' for "
-                     "the list)", dt_printable(name, shown, sizeof shown), best);
+                     "the list)", shown, best);
         else
-            snprintf(err, len, "unknown parameter '%s' (type 'help set' for the list)",
-                     dt_printable(name, shown, sizeof shown));
+            snprintf(err, len, "unknown parameter '%s' (type 'help set' for the list)", shown);
     }
     return NULL;
 }

@@ -126,7 +126,7 @@ static char **attempt_completion(const char *text, int start, int end)
     return m;
 }
 
-int dt_history_path(char *buf, unsigned long len)
+int dt_history_path(char *buf, size_t len)
 {
     const char *state = getenv("XDG_STATE_HOME");
     const char *home = getenv("HOME");
@@ -137,7 +137,7 @@ int dt_history_path(char *buf, unsigned long len)
         n = snprintf(buf, len, "%s/.local/state/detune/history", home);
     else
         return 1;
-    return n < 0 || (unsigned long)n >= len ? 2 : 0;
+    return n < 0 || (size_t)n >= len ? 2 : 0;
 }
 
 /* mkdir -p for the folders above path (the history file). */

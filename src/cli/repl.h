@@ -4,6 +4,8 @@
 #ifndef DT_REPL_H
 #define DT_REPL_H
 
+#include <stddef.h>
+
 struct dt_session;
 
 /* Read and run commands from the terminal until quit/exit or end of input
@@ -15,6 +17,6 @@ int dt_repl(struct dt_session *s, int banner);
  * ~/.local/state/detune/history.  Writes it into buf and returns 0, or
  * returns 1 when neither variable is set, 2 when the path does not fit in
  * len bytes (buf then holds no usable path). */
-int dt_history_path(char *buf, unsigned long len);
+int dt_history_path(char *buf, size_t len);
 
 #endif

@@ -100,6 +100,11 @@ void dt_session_solver_free(struct dt_session *s)
     s->aero = NULL;
 }
 
+double dt_phase_deg(int per, int r, int blades)
+{
+    return 360.0 * per * r / blades;
+}
+
 int dt_solver_error(struct dt_session *s, dt_status st, double k, double phase_deg, int per)
 {
     const char *name = per == 1 ? "beta" : "Phi";

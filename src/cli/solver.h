@@ -35,6 +35,11 @@ void dt_session_flutter_opts(const struct dt_session *s, dt_flutter_opts *o);
 /* Free the session's solver and cache (dt_session_free calls it). */
 void dt_session_solver_free(struct dt_session *s);
 
+/* Rotor phase r in degrees with `per` blades per period among N = blades:
+ * the interblade phase beta_r = 360 r/N (per 1, tuned) or the super-cell
+ * phase Phi_r = 720 r/N (per 2, alternate blades). */
+double dt_phase_deg(int per, int r, int blades);
+
 /* Report a solver failure at phase `phase_deg` (degrees) and reduced frequency
  * k in words a user can act on; returns 1 like dt_error. */
 int dt_solver_error(struct dt_session *s, dt_status st, double k, double phase_deg, int per);

@@ -13,11 +13,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "cli/commands.h"
 #include "cli/locus.h"
 #include "cli/params.h"
+#include "cli/progress.h"
 #include "cli/session.h"
 #include "plot/plot.h"
 #include "tui/capture.h"
@@ -46,13 +46,6 @@ typedef struct {
     char plot_msg[300];       /* gnuplot's last warning or error */
 } explorer;
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 static void say(explorer *x, int error, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
@@ -69,7 +62,7 @@ static void paint(explorer *x)
 {
     if (!x->page)
         dt_screen_draw(&x->view);
-    x->last_paint = now();
+    x->last_paint = dt_now();
 }
 
 /* ---- the k_f search between key presses ---- */
@@ -86,7 +79,7 @@ static void show_progress(void *ctx, double done)
 {
     explorer *x = ctx;
     x->view.progress = done;
-    if (now() - x->last_paint > 0.1)
+    if (dt_now() - x->last_paint > 0.1)
         paint(x);
 }
 
@@ -420,7 +413,7 @@ static int run(explorer *x)
     dt_flutter_hooks hooks = { stop_for_input, show_progress, x };
     int draw = 1;
     x->changed = 1;
-    x->t_change = x->t_key = now();
+    x->t_change = x->t_key = dt_now();
     for (;;) {
         if (dt_term_interrupted())
             return 0;
@@ -438,12 +431,12 @@ static int run(explorer *x)
             v->progress = -1;
             x->timing = 1;
             paint(x);
-            v->t_redraw_ms = 1e3 * (now() - x->t_change);
+            v->t_redraw_ms = 1e3 * (dt_now() - x->t_change);
             draw = 1;   /* again, with the time it took */
         }
         if (x->timing && !dt_live_pending(&x->live)) {
             x->timing = 0;
-            v->t_kf_ms = 1e3 * (now() - x->t_change);
+            v->t_kf_ms = 1e3 * (dt_now() - x->t_change);
             v->progress = -1;
             draw = 1;
         }
@@ -471,7 +464,7 @@ static int run(explorer *x)
             return 1;   /* the terminal has gone */
         if (waiting == 0)
             continue;   /* a signal */
-        x->t_key = now();
+        x->t_key = dt_now();
         int ch;
         while (!x->quit && (ch = getch()) != ERR)
             key(x, ch);

@@ -1,0 +1,56 @@
+/* progress.h — the one progress line of a long command (flutter, sweep,
+ * compare, the plots) and its Ctrl-C check, both handed to the core as
+ * dt_flutter_hooks.  The line appears on stderr only when stderr is a
+ * terminal (a log file gets no progress lines), only after the command has
+ * run for a second, and is rewritten in place with \r and wiped before the
+ * results print.
+ *
+ *     dt_progress pc;
+ *     dt_progress_start(&pc, s, "sweep", n, "ratios");   // n: 0 for a percentage
+ *     dt_flutter_hooks h = dt_progress_hooks(&pc);
+ *     ... pc.done = i; dt_progress_show(&pc, 0); ... core calls with &h ...
+ *     dt_progress_end(&pc);
+ */
+#ifndef DT_PROGRESS_H
+#define DT_PROGRESS_H
+
+#include "core/flutter.h"
+
+struct dt_session;
+
+typedef struct {
+    struct dt_session *s;
+    const char *what;      /* what runs: "sweep", "plot kf", ... */
+    int done, total;       /* items completed and planned (total 0: the line
+                            * shows the fraction the core reports instead) */
+    const char *items;     /* what an item is: "ratios" */
+    double base, span;     /* the running part's share of the whole command
+                            * (0, 1 unless set): fraction f shows as
+                            * base + span f */
+    double t0;             /* dt_now() at the start */
+    int tty;               /* stderr is a terminal */
+    int shown;             /* length of the line on the terminal, 0 if none */
+    char last[96];
+} dt_progress;
+
+/* Seconds on a monotonic clock (for elapsed times only). */
+double dt_now(void);
+
+/* 1 when Ctrl-C was pressed at the prompt during this command (s->interrupt);
+ * batch runs have no such flag: there Ctrl-C ends the program. */
+int dt_interrupted(const struct dt_session *s);
+
+void dt_progress_start(dt_progress *pc, struct dt_session *s, const char *what, int total,
+                       const char *items);
+
+/* Show the line for the fraction done (of the running part; ignored when
+ * total > 0, then done/total is shown). */
+void dt_progress_show(dt_progress *pc, double fraction);
+
+/* Wipe the line (if one is shown). */
+void dt_progress_end(dt_progress *pc);
+
+/* The core's hooks: interrupt = dt_interrupted, progress = dt_progress_show. */
+dt_flutter_hooks dt_progress_hooks(dt_progress *pc);
+
+#endif
