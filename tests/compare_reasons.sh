@@ -55,8 +55,8 @@ check "each reason line repeats its entry's diff_main" "$common"'
     !close_to($4, diff[key], 1e-3) { print key, $4, "against", diff[key] }'
 check "every reason is given in the words help compare lists" "$common"'
     { m = split(text, c, /; /); for (i = 1; i <= m; i++)
-          if (c[i] !~ /^(resonance window|interval above|interval below|mode switch|near a switch|at a resonance|boundary offset)[: ]/ &&
-              c[i] !~ /^(we find no|our nearest|none of our)/) print key, c[i] }'
+          if (c[i] !~ /^(resonance window|interval above|interval below|mode switch|near a switch|at a resonance|boundary offset)[: ]/)
+              print key, c[i] }'
 check "a resonance window is named only where strict and main differ, and names the strict k_f" "$common"'
     text ~ /resonance window/ {
         if (close_to(kf[key], kfm[key], 1e-6)) print key, "kf", kf[key], "= kf_main", kfm[key]

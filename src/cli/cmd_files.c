@@ -219,6 +219,82 @@ static int rewrite_in_place(int fd, const char *text, size_t n)
     return 0;
 }
 
+/* A file with other hard links is rewritten in place, so that every name
+ * keeps seeing it.  Returns 0 or an errno value. */
+static int save_linked(const char *target, const char *text, size_t n)
+{
+    int fd = open(target, O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0)
+        return errno;
+    if (rewrite_in_place(fd, text, n) != 0) {
+        int e = errno;
+        close(fd);
+        return e;
+    }
+    return close(fd) != 0 ? errno : 0;
+}
+
+/* Anything else is replaced whole: written to a temporary file beside it
+ * (locked, with the old file's mode and, where we may, its owner), synced,
+ * and renamed over it; then the folder is synced.  st: the old file when
+ * exists.  Returns 0 or an errno value, with *what saying what failed. */
+static int save_replace(const char *target, const struct stat *st, int exists,
+                        const char *text, size_t n, const char **what)
+{
+    char *dir = dir_of(target);
+    const char *slash = strrchr(target, '/');
+    const char *base = slash ? slash + 1 : target;
+    size_t tlen = strlen(target) + 16;
+    char *tmp = malloc(tlen);
+    int e = 0, tfd = -1;
+    if (!dir || !tmp) {
+        e = ENOMEM;
+        goto out;
+    }
+    remove_stale_temps(dir, base);
+    snprintf(tmp, tlen, "%s.tmpXXXXXX", target);
+    tfd = mkstemp(tmp);
+    if (tfd < 0) {
+        e = errno;
+        free(tmp);
+        tmp = NULL;
+        goto out;
+    }
+    flock(tfd, LOCK_EX);   /* ours while we write: not stale to another save */
+    mode_t mode = exists ? (st->st_mode & 07777) : new_file_mode();
+    if (write_all(tfd, text, n) != 0 || fchmod(tfd, mode) != 0 || fsync(tfd) != 0) {
+        e = errno;
+        goto out;
+    }
+    if (exists && (st->st_uid != geteuid() || st->st_gid != getegid())) {
+        /* Keep the owner when we may (root, or a group of ours); the mode
+         * again, as chown may clear set-id bits. */
+        if (fchown(tfd, st->st_uid, st->st_gid) == 0)
+            fchmod(tfd, mode);
+    }
+    int closed = close(tfd);
+    tfd = -1;
+    if (closed != 0 || rename(tmp, target) != 0) {
+        e = errno;
+        goto out;
+    }
+    free(tmp);
+    tmp = NULL;
+    if (fsync_dir(dir) != 0) {
+        e = errno;
+        *what = "saved, but cannot sync the folder of";
+    }
+out:
+    if (tfd >= 0)
+        close(tfd);
+    if (tmp) {
+        unlink(tmp);
+        free(tmp);
+    }
+    free(dir);
+    return e;
+}
+
 int cmd_save(struct dt_session *s, int argc, char **argv)
 {
     if (argc != 2)
@@ -240,103 +316,27 @@ int cmd_save(struct dt_session *s, int argc, char **argv)
     }
 
     int rc = 0, e = 0;
-    char *target = resolve_target(path), *dir = NULL, *tmp = NULL;
     const char *what = "cannot write";
-    int fd = -1, tfd = -1;
+    char *target = resolve_target(path);
+    struct stat st;
+    int exists = 0;
     if (!target) {
         e = errno;
-        goto fail;
-    }
-    struct stat st;
-    int exists = stat(target, &st) == 0;
-    if (!exists && errno != ENOENT) {
+    } else if (!(exists = stat(target, &st) == 0) && errno != ENOENT) {
         e = errno;
-        goto fail;
-    }
-    if (exists && !S_ISREG(st.st_mode)) {
+    } else if (exists && !S_ISREG(st.st_mode)) {
         char t[200];
         rc = dt_error(s, "cannot save to '%s': %s%s%s is %s; save writes only regular files",
                       shown, strcmp(target, path) ? "its target '" : "it",
                       strcmp(target, path) ? dt_printable(target, t, sizeof t) : "",
                       strcmp(target, path) ? "'" : "", file_kind(st.st_mode));
-        goto out;
+    } else if (exists && st.st_nlink > 1) {
+        e = save_linked(target, text, n);
+    } else {
+        e = save_replace(target, &st, exists, text, n, &what);
     }
-    if (exists && st.st_nlink > 1) {
-        fd = open(target, O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
-        if (fd < 0 || rewrite_in_place(fd, text, n) != 0) {
-            e = errno;
-            goto fail;
-        }
-        if (close(fd) != 0) {
-            fd = -1;
-            e = errno;
-            goto fail;
-        }
-        fd = -1;
-        goto out;
-    }
-
-    dir = dir_of(target);
-    const char *slash = strrchr(target, '/');
-    const char *base = slash ? slash + 1 : target;
-    size_t tlen = strlen(target) + 16;
-    tmp = malloc(tlen);
-    if (!dir || !tmp) {
-        e = ENOMEM;
-        goto fail;
-    }
-    remove_stale_temps(dir, base);
-    snprintf(tmp, tlen, "%s.tmpXXXXXX", target);
-    tfd = mkstemp(tmp);
-    if (tfd < 0) {
-        e = errno;
-        free(tmp);
-        tmp = NULL;
-        goto fail;
-    }
-    flock(tfd, LOCK_EX);   /* ours while we write: not stale to another save */
-    mode_t mode = exists ? (st.st_mode & 07777) : new_file_mode();
-    if (write_all(tfd, text, n) != 0 || fchmod(tfd, mode) != 0 || fsync(tfd) != 0) {
-        e = errno;
-        goto fail;
-    }
-    if (exists && (st.st_uid != geteuid() || st.st_gid != getegid())) {
-        /* Keep the owner when we may (root, or a group of ours); the mode
-         * again, as chown may clear set-id bits. */
-        if (fchown(tfd, st.st_uid, st.st_gid) == 0)
-            fchmod(tfd, mode);
-    }
-    if (close(tfd) != 0) {
-        tfd = -1;
-        e = errno;
-        goto fail;
-    }
-    tfd = -1;
-    if (rename(tmp, target) != 0) {
-        e = errno;
-        goto fail;
-    }
-    free(tmp);
-    tmp = NULL;
-    if (fsync_dir(dir) != 0) {
-        e = errno;
-        what = "saved, but cannot sync the folder of";
-        goto fail;
-    }
-    goto out;
-
-fail:
-    rc = dt_error(s, "%s '%s': %s", what, shown, strerror(e));
-out:
-    if (fd >= 0)
-        close(fd);
-    if (tfd >= 0)
-        close(tfd);
-    if (tmp) {
-        unlink(tmp);
-        free(tmp);
-    }
-    free(dir);
+    if (e)
+        rc = dt_error(s, "%s '%s': %s", what, shown, strerror(e));
     free(target);
     free(text);
     return rc;

@@ -559,6 +559,29 @@ static int split_csv(char *line, char **field, int max)
 
 enum { REF_ROWS_MAX = 10000 };
 
+/* The five fields of an entry line (path:lineno for the messages) into r.
+ * Returns 0, or 1 after reporting what is wrong. */
+static int parse_entry(struct dt_session *s, const char *path, long lineno, char **field,
+                       ref_row *r)
+{
+    static const char *const names[4] = { "x_alpha", "eps", "ratio", "kf" };
+    double *val[4] = { &r->xalpha, &r->eps, &r->ratio, &r->kf };
+    char err[300];
+    for (int i = 0; i < 4; i++)
+        if (dt_parse_real(field[i], val[i], err, sizeof err))
+            return dt_error(s, "compare: %s:%ld: %s: %s", path, lineno, names[i], err);
+    if (!(r->ratio > 0) || !(r->eps >= 0 && r->eps < 1))
+        return dt_error(s, "compare: %s:%ld: ratio must be > 0 and eps in [0, 1)", path,
+                        lineno);
+    if (strcmp(field[4], "torsion") && strcmp(field[4], "bending") && field[4][0]) {
+        char shown[40];
+        return dt_error(s, "compare: %s:%ld: mode '%s': want torsion, bending or nothing",
+                        path, lineno, dt_printable(field[4], shown, sizeof shown));
+    }
+    snprintf(r->mode, sizeof r->mode, "%s", field[4]);
+    return 0;
+}
+
 /* Read every entry of the file.  Returns 0 with *rows (caller frees) and *n,
  * or 1 after reporting what is wrong and where. */
 static int read_reference(struct dt_session *s, const char *path, ref_row **rows, int *n)
@@ -599,7 +622,6 @@ static int read_reference(struct dt_session *s, const char *path, ref_row **rows
                           DT_LINE_MAX - 1);
             break;
         }
-        char err[300];
         const char *first = line + strspn(line, " \t");
         if (!*first || *first == '#')
             continue;
@@ -621,25 +643,8 @@ static int read_reference(struct dt_session *s, const char *path, ref_row **rows
             break;
         }
         ref_row r;
-        static const char *const names[4] = { "x_alpha", "eps", "ratio", "kf" };
-        double *val[4] = { &r.xalpha, &r.eps, &r.ratio, &r.kf };
-        for (int i = 0; i < 4 && !rc; i++)
-            if (dt_parse_real(field[i], val[i], err, sizeof err))
-                rc = dt_error(s, "compare: %s:%ld: %s: %s", path, lineno, names[i], err);
-        if (rc)
+        if ((rc = parse_entry(s, path, lineno, field, &r)))
             break;
-        if (!(r.ratio > 0) || !(r.eps >= 0 && r.eps < 1)) {
-            rc = dt_error(s, "compare: %s:%ld: ratio must be > 0 and eps in [0, 1)", path,
-                          lineno);
-            break;
-        }
-        if (strcmp(field[4], "torsion") && strcmp(field[4], "bending") && field[4][0]) {
-            char shown[40];
-            rc = dt_error(s, "compare: %s:%ld: mode '%s': want torsion, bending or nothing",
-                          path, lineno, dt_printable(field[4], shown, sizeof shown));
-            break;
-        }
-        snprintf(r.mode, sizeof r.mode, "%s", field[4]);
         if (*n == REF_ROWS_MAX) {
             rc = dt_error(s, "compare: %s:%ld: more than %d entries (each is a flutter "
                           "search)", path, lineno, REF_ROWS_MAX);
@@ -808,38 +813,15 @@ static void clause(char *buf, size_t len, const char *fmt, ...)
     va_end(ap);
 }
 
-/* Why our main boundary lies more than AGREE_TOL from the published k_f,
- * read from the search itself (r, and the neighbouring rows prev and next
- * of the file, NULL at its ends), into buf: each clause begins with one of
- * the reason words help compare lists —
- *   "resonance window": the published value lies in or near a
- *     resonance-driven unstable interval of ours above the main boundary,
- *     the narrow window that k_f,main bridges (so strict and main differ);
- *   "interval above" / "interval below": it lies in or near another
- *     unstable interval of ours, above or below the one that sets k_f,main;
- *   "mode switch": the published critical mode is not ours (and where
- *     ours has an instability of that mode, if anywhere);
- *   "near a switch": a neighbouring row's main boundary is of the other
- *     mode type, so this one sits where bending and torsion exchange;
- *   "at a resonance": our main boundary itself ends within resband of a
- *     resonance of its phase, where the damping has a square-root cusp;
- *   "boundary offset": none of these: the same mode type as the
- *     neighbouring rows, no other interval near, no resonance at the edge:
- *     the two boundaries simply differ (help seed). */
-static void off_reason(const dt_flutter_problem *p, const dt_flutter_opts *o,
-                       const ref_row *ref, const dt_flutter_result *r, const ratio_row *prev,
-                       const ratio_row *next, char *buf, size_t len)
+/* "resonance window" or "interval above/below": the published value lies
+ * in or within AGREE_TOL of one of our strict intervals other than the one
+ * the main boundary ends in (the nearest such). */
+static void other_interval_clause(const dt_flutter_problem *p, const dt_flutter_opts *o,
+                                  const ref_row *ref, const dt_flutter_result *r, char *buf,
+                                  size_t len)
 {
     const dt_flutter_boundary *b = &r->strict, *m = &r->main;
     const char *ph = p->per == 1 ? "beta" : "Phi";
-    buf[0] = '\0';
-    if (isnan(m->kf)) {
-        clause(buf, len, "no main boundary in krange (%s)", no_kf_words(m));
-        return;
-    }
-    const dt_flutter_interval *crit = &m->iv[0];
-    /* the strict intervals other than the one the main boundary ends in:
-     * the nearest to the published value */
     const dt_flutter_interval *other = NULL;
     for (int i = 0; i < b->n; i++) {
         const dt_flutter_interval *iv = &b->iv[i];
@@ -870,34 +852,77 @@ static void off_reason(const dt_flutter_problem *p, const dt_flutter_opts *o,
                    type_name(other->type), ph, phase_deg(p, other->phase_index),
                    other->resonance ? " (resonance-driven)" : "", above ? "above" : "below");
     }
-    if (ref->mode[0] && strcmp(ref->mode, type_name(crit->type)) != 0) {
-        /* where ours has an instability of the published mode, if anywhere */
-        const dt_flutter_interval *same = NULL;
-        for (int i = 0; i < b->n; i++)
-            if (strcmp(type_name(b->iv[i].type), ref->mode) == 0 &&
-                (!same || distance_to(ref->kf, &b->iv[i]) < distance_to(ref->kf, same)))
-                same = &b->iv[i];
-        char tail[300] = "";
-        if (!same && b->n_found == b->n)
-            snprintf(tail, sizeof tail, "; we find no unstable %s interval in krange at this "
-                     "ratio", ref->mode);
-        else if (!same)
-            snprintf(tail, sizeof tail, "; none of our %d highest unstable intervals is %s",
-                     b->n, ref->mode);
-        else if (same->resonance && same->k_lo > m->kf)
-            snprintf(tail, sizeof tail, "; our nearest %s instability is the resonance "
-                     "window %.5g-%.5g of %s = %g deg at its acoustic resonance (k %.5g), "
-                     "above k_f,main (strict %.5g)", ref->mode, same->k_lo, same->k_hi, ph,
-                     phase_deg(p, same->phase_index),
-                     nearest_resonance(p, same->phase_index, same->k_hi, o->khi), b->kf);
-        else
-            snprintf(tail, sizeof tail, "; our nearest %s instability is the interval "
-                     "%.5g-%.5g of %s = %g deg", ref->mode, same->k_lo, same->k_hi, ph,
-                     phase_deg(p, same->phase_index));
-        clause(buf, len, "mode switch: the published critical mode is %s, ours %s at %s = "
-               "%g deg%s", ref->mode, type_name(crit->type), ph,
-               phase_deg(p, crit->phase_index), tail);
+}
+
+/* "mode switch": the published mode is not ours; say where ours has an
+ * instability of that mode, if anywhere. */
+static void mode_switch_clause(const dt_flutter_problem *p, const dt_flutter_opts *o,
+                               const ref_row *ref, const dt_flutter_result *r, char *buf,
+                               size_t len)
+{
+    const dt_flutter_boundary *b = &r->strict, *m = &r->main;
+    const dt_flutter_interval *crit = &m->iv[0];
+    const char *ph = p->per == 1 ? "beta" : "Phi";
+    const dt_flutter_interval *same = NULL;
+    for (int i = 0; i < b->n; i++)
+        if (strcmp(type_name(b->iv[i].type), ref->mode) == 0 &&
+            (!same || distance_to(ref->kf, &b->iv[i]) < distance_to(ref->kf, same)))
+            same = &b->iv[i];
+    char tail[300] = "";
+    if (!same && b->n_found == b->n)
+        snprintf(tail, sizeof tail, ", and we find no unstable %s interval in krange at this "
+                 "ratio", ref->mode);
+    else if (!same)
+        snprintf(tail, sizeof tail, ", and none of our %d highest unstable intervals is %s",
+                 b->n, ref->mode);
+    else if (same->resonance && same->k_lo > m->kf)
+        snprintf(tail, sizeof tail, ", and our nearest %s instability is the resonance "
+                 "window %.5g-%.5g of %s = %g deg at its acoustic resonance (k %.5g), "
+                 "above k_f,main (strict %.5g)", ref->mode, same->k_lo, same->k_hi, ph,
+                 phase_deg(p, same->phase_index),
+                 nearest_resonance(p, same->phase_index, same->k_hi, o->khi), b->kf);
+    else
+        snprintf(tail, sizeof tail, ", and our nearest %s instability is the interval "
+                 "%.5g-%.5g of %s = %g deg", ref->mode, same->k_lo, same->k_hi, ph,
+                 phase_deg(p, same->phase_index));
+    clause(buf, len, "mode switch: the published critical mode is %s, ours %s at %s = "
+           "%g deg%s", ref->mode, type_name(crit->type), ph,
+           phase_deg(p, crit->phase_index), tail);
+}
+
+/* Why our main boundary lies more than AGREE_TOL from the published k_f,
+ * read from the search itself (r, and the neighbouring rows prev and next
+ * of the file, NULL at its ends), into buf: each clause begins with one of
+ * the reason words help compare lists —
+ *   "resonance window": the published value lies in or near a
+ *     resonance-driven unstable interval of ours above the main boundary,
+ *     the narrow window that k_f,main bridges (so strict and main differ);
+ *   "interval above" / "interval below": it lies in or near another
+ *     unstable interval of ours, above or below the one that sets k_f,main;
+ *   "mode switch": the published critical mode is not ours (and where
+ *     ours has an instability of that mode, if anywhere);
+ *   "near a switch": a neighbouring row's main boundary is of the other
+ *     mode type, so this one sits where bending and torsion exchange;
+ *   "at a resonance": our main boundary itself ends within resband of a
+ *     resonance of its phase, where the damping has a square-root cusp;
+ *   "boundary offset": none of these: the same mode type as the
+ *     neighbouring rows, no other interval near, no resonance at the edge:
+ *     the two boundaries simply differ (help seed). */
+static void off_reason(const dt_flutter_problem *p, const dt_flutter_opts *o,
+                       const ref_row *ref, const dt_flutter_result *r, const ratio_row *prev,
+                       const ratio_row *next, char *buf, size_t len)
+{
+    const dt_flutter_boundary *m = &r->main;
+    const char *ph = p->per == 1 ? "beta" : "Phi";
+    buf[0] = '\0';
+    if (isnan(m->kf)) {
+        clause(buf, len, "no main boundary in krange (%s)", no_kf_words(m));
+        return;
     }
+    const dt_flutter_interval *crit = &m->iv[0];
+    other_interval_clause(p, o, ref, r, buf, len);
+    if (ref->mode[0] && strcmp(ref->mode, type_name(crit->type)) != 0)
+        mode_switch_clause(p, o, ref, r, buf, len);
     /* the critical interval of a neighbouring row is another one: the
      * boundary sits where two instabilities exchange, and there a small
      * change of the loads moves it by hundredths of k */

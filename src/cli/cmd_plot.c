@@ -566,148 +566,192 @@ static int read_seed(struct dt_session *s, const char *path, double xalpha, doub
     return n;
 }
 
-static int plot_kf(struct dt_session *s, int argc, char **argv)
+/* What `plot kf` was asked for. */
+typedef struct {
+    double *ratio;        /* the ratios (malloc'd) */
+    int n;
+    double other;         /* the comparison rotor's detuning, NAN: none */
+    int alone, use_main;
+    const char *seed;     /* seed FILE, or NULL */
+} kf_request;
+
+/* detuned EPS: the same words as set detuning (10% is 0.1).  Returns 0, or
+ * 1 after reporting. */
+static int kf_detuned_arg(struct dt_session *s, const char *w, double *eps)
 {
-    double *ratio = NULL;
-    int n = 0, i = 0;
+    char word[64];
+    size_t len = strlen(w);
+    int percent = len > 1 && len < sizeof word && w[len - 1] == '%';
+    snprintf(word, sizeof word, "%.*s", percent ? (int)(len - 1) : (int)len, w);
+    if (number_arg(s, "kf", "detuned EPS", percent ? word : w, eps))
+        return 1;
+    if (percent)
+        *eps /= 100;
+    if (!(*eps >= 0 && *eps < 1))
+        return dt_error(s, "plot kf: detuned %g is out of range: EPS must be in [0, 1)", *eps);
+    return 0;
+}
+
+/* The words of plot kf into r (r->ratio malloc'd: the caller frees it, also
+ * on failure).  Returns 0, or 1 after reporting. */
+static int kf_args(struct dt_session *s, int argc, char **argv, kf_request *r)
+{
+    *r = (kf_request){ NULL, 0, NAN, 0, 0, NULL };
+    int i = 0;
     if (argc >= 3 && is_number(argv[0])) {
-        if (range_args(s, "kf", argv, 0.0, INFINITY, "", &ratio, &n))
+        if (range_args(s, "kf", argv, 0.0, INFINITY, "", &r->ratio, &r->n))
             return 1;
         i = 3;
     }
-    double other = NAN;   /* the comparison rotor's detuning, NAN: none */
-    int alone = 0, use_main = 0;
-    const char *seed = NULL;
-    double eps = s->p.cascade.detuning;
     for (; i < argc; i++) {
-        char shown[80];
         if (strcmp(argv[i], "detuned") == 0 && i + 1 < argc) {
-            /* the same words as set detuning: 10% is 0.1 */
-            char word[64];
-            const char *w = argv[++i];
-            size_t len = strlen(w);
-            int percent = len > 1 && len < sizeof word && w[len - 1] == '%';
-            snprintf(word, sizeof word, "%.*s", percent ? (int)(len - 1) : (int)len, w);
-            if (number_arg(s, "kf", "detuned EPS", percent ? word : w, &other)) {
-                free(ratio);
+            if (kf_detuned_arg(s, argv[++i], &r->other))
                 return 1;
-            }
-            if (percent)
-                other /= 100;
-            if (!(other >= 0 && other < 1)) {
-                free(ratio);
-                return dt_error(s, "plot kf: detuned %g is out of range: EPS must be in [0, 1)",
-                                other);
-            }
         } else if (strcmp(argv[i], "alone") == 0) {
-            alone = 1;
+            r->alone = 1;
         } else if (strcmp(argv[i], "main") == 0) {
-            use_main = 1;
+            r->use_main = 1;
         } else if (strcmp(argv[i], "seed") == 0 && i + 1 < argc) {
-            seed = argv[++i];
+            r->seed = argv[++i];
         } else {
             static const char *const words[] = { "detuned", "alone", "main", "seed", NULL };
-            char hint[80];
-            free(ratio);
+            char shown[80], hint[80];
             return dt_error(s, "plot kf: unexpected '%s'%s; usage: plot kf [FROM TO STEP] "
-                            "[detuned EPS|alone] [main] [seed FILE]", dt_printable(argv[i], shown, sizeof shown),
+                            "[detuned EPS|alone] [main] [seed FILE]",
+                            dt_printable(argv[i], shown, sizeof shown),
                             did_you_mean(dt_suggest_among(argv[i], words), hint, sizeof hint));
         }
     }
-    if (alone && !isnan(other)) {
-        free(ratio);
+    if (r->alone && !isnan(r->other))
         return dt_error(s, "plot kf: 'alone' and 'detuned EPS' contradict each other");
-    }
-    if (!ratio) {
-        n = 20;   /* omega_h/omega_alpha 0.1, 0.2, ... 2 */
-        if (!(ratio = malloc(sizeof *ratio * (size_t)n)))
+    if (!r->ratio) {
+        r->n = 20;   /* omega_h/omega_alpha 0.1, 0.2, ... 2 */
+        if (!(r->ratio = malloc(sizeof *r->ratio * (size_t)r->n)))
             return dt_error(s, "out of memory");
-        for (int j = 0; j < n; j++)
-            ratio[j] = 0.1 * (j + 1);
+        for (int j = 0; j < r->n; j++)
+            r->ratio[j] = 0.1 * (j + 1);
+    }
+    return 0;
+}
+
+enum { SEED_MAX = 200 };   /* published points read per rotor */
+
+/* The rotors' curves and published points, in one allocation. */
+typedef struct {
+    int nrot;             /* 1, or 2 with a comparison rotor */
+    kf_rotor rot[2];
+    double *seed_r[2], *seed_k[2];
+    int nseed[2];
+    double *buf;
+    unsigned char *flags;
+} kf_curves;
+
+/* Sweep the session's rotor (eps) and the comparison one (other, NAN:
+ * none), reading the published points of each when r->seed is given.
+ * Returns 0, or 1 after reporting; c->buf and c->flags are the caller's to
+ * free either way. */
+static int kf_compute(struct dt_session *s, const kf_request *r, double eps, double other,
+                      kf_curves *c)
+{
+    int n = r->n;
+    c->nrot = isnan(other) || other == eps ? 1 : 2;
+    c->buf = malloc(sizeof *c->buf * ((size_t)n * 4 + 4 * SEED_MAX));
+    c->flags = malloc((size_t)n * 4);
+    if (!c->buf || !c->flags)
+        return dt_error(s, "out of memory");
+    c->seed_r[0] = c->buf + (size_t)n * 4;
+    c->seed_r[1] = c->seed_r[0] + SEED_MAX;
+    c->seed_k[0] = c->seed_r[1] + SEED_MAX;
+    c->seed_k[1] = c->seed_k[0] + SEED_MAX;
+    c->nseed[0] = c->nseed[1] = 0;
+    dt_progress pl;
+    dt_progress_start(&pl, s, "plot kf", 0, NULL);
+    for (int j = 0; j < c->nrot; j++) {
+        kf_rotor *rot = &c->rot[j];
+        rot->eps = j == 0 ? eps : other;
+        rot->kf = c->buf + (size_t)n * 2 * j;
+        rot->kf_sdof = rot->kf + n;
+        rot->brk = c->flags + (size_t)n * 2 * j;
+        rot->mark = rot->brk + n;
+        if (r->seed && (c->nseed[j] = read_seed(s, r->seed, s->p.set[DT_SET_E].xalpha,
+                                                rot->eps, c->seed_r[j], c->seed_k[j],
+                                                SEED_MAX)) < 0)
+            return 1;
+        pl.base = (double)j / c->nrot;
+        pl.span = 1.0 / c->nrot;
+        if (sweep_rotor(s, rot->eps, n, r->ratio, r->use_main, rot, &pl))
+            return 1;
+    }
+    return 0;
+}
+
+/* The series of the figure (the tuned rotor last, on top of the detuned
+ * one; the published points after the curves) and the drawing. */
+static int kf_draw(struct dt_session *s, const kf_request *r, kf_curves *c)
+{
+    dt_plot_kf_series sr[6];
+    char seed_name[2][120];
+    int ns = 0, n = r->n;
+    int order[2] = { 0, 1 };
+    if (c->nrot == 2 && c->rot[0].tuned) {
+        order[0] = 1;
+        order[1] = 0;
+    }
+    for (int o = 0; o < c->nrot; o++) {
+        const kf_rotor *rot = &c->rot[order[o]];
+        int color = order[o] + 1;
+        sr[ns++] = (dt_plot_kf_series){ rot->name[1], n, r->ratio, rot->kf_sdof, 1, color,
+                                        NULL, NULL, 0 };
+        sr[ns++] = (dt_plot_kf_series){ rot->name[0], n, r->ratio, rot->kf, 0, color,
+                                        rot->brk, rot->mark, 0 };
+    }
+    for (int j = 0; j < c->nrot && r->seed; j++) {
+        const kf_rotor *rot = &c->rot[j];
+        if (c->nseed[j] == 0) {
+            dt_warn(s, "plot kf: seed %s: no row with x_alpha = %g and eps = %g", r->seed,
+                    s->p.set[DT_SET_E].xalpha, rot->eps);
+            continue;
+        }
+        snprintf(seed_name[j], sizeof seed_name[j], "published, %s",
+                 rot->tuned ? "tuned" : rot->name[0]);
+        char *comma = rot->tuned ? NULL : strstr(seed_name[j], ", coupled");
+        if (comma)
+            *comma = '\0';
+        sr[ns++] = (dt_plot_kf_series){ seed_name[j], c->nseed[j], c->seed_r[j], c->seed_k[j],
+                                        0, j + 1, NULL, NULL, 1 };
+    }
+    char cas[120], st[200], note[500];
+    cascade_words(s, cas, sizeof cas);
+    structure_words(s, st, sizeof st);
+    snprintf(note, sizeof note, "%s, %s%s", cas, st, r->use_main ? ", k_{f,main}" : "");
+    dt_plot_settings ps;
+    plot_settings(s, &ps);
+    char err[1024] = "";
+    dt_plotter *plotter = session_plotter(s);
+    return plotter ? plot_result(s, "kf", dt_plot_kf(plotter, &ps, sr, ns, note, err,
+                                                     sizeof err), err)
+                   : 1;
+}
+
+static int plot_kf(struct dt_session *s, int argc, char **argv)
+{
+    kf_request r;
+    if (kf_args(s, argc, argv, &r)) {
+        free(r.ratio);
+        return 1;
     }
     /* The current rotor, then the one it is compared with: the tuned rotor
      * for a detuned one, unless told otherwise. */
-    if (isnan(other) && !alone && eps != 0.0)
+    double eps = s->p.cascade.detuning, other = r.other;
+    if (isnan(other) && !r.alone && eps != 0.0)
         other = 0.0;
-    int nrot = isnan(other) || other == eps ? 1 : 2;
-    kf_rotor rot[2];
-    enum { SEED_MAX = 200 };
-    double *buf = malloc(sizeof *buf * ((size_t)n * 4 + 4 * SEED_MAX));
-    unsigned char *flags = malloc((size_t)n * 4);
-    if (!buf || !flags) {
-        free(buf);
-        free(flags);
-        free(ratio);
-        return dt_error(s, "out of memory");
-    }
-    double *seed_r[2] = { buf + (size_t)n * 4, buf + (size_t)n * 4 + SEED_MAX };
-    double *seed_k[2] = { seed_r[1] + SEED_MAX, seed_r[1] + 2 * SEED_MAX };
-    int nseed[2] = { 0, 0 };
-    dt_progress pl;
-    dt_progress_start(&pl, s, "plot kf", 0, NULL);
-    int rc = 0;
-    for (int j = 0; j < nrot && !rc; j++) {
-        rot[j].eps = j == 0 ? eps : other;
-        rot[j].kf = buf + (size_t)n * 2 * j;
-        rot[j].kf_sdof = rot[j].kf + n;
-        rot[j].brk = flags + (size_t)n * 2 * j;
-        rot[j].mark = rot[j].brk + n;
-        if (seed && (nseed[j] = read_seed(s, seed, s->p.set[DT_SET_E].xalpha, rot[j].eps,
-                                          seed_r[j], seed_k[j], SEED_MAX)) < 0) {
-            rc = 1;
-            break;
-        }
-        pl.base = (double)j / nrot;
-        pl.span = 1.0 / nrot;
-        rc = sweep_rotor(s, rot[j].eps, n, ratio, use_main, &rot[j], &pl);
-    }
-    if (!rc) {
-        dt_plot_kf_series sr[6];
-        char seed_name[2][120];
-        int ns = 0;
-        /* the tuned rotor last, on top of the detuned one */
-        int order[2] = { 0, 1 };
-        if (nrot == 2 && rot[0].tuned) {
-            order[0] = 1;
-            order[1] = 0;
-        }
-        for (int o = 0; o < nrot; o++) {
-            int j = order[o];
-            sr[ns++] = (dt_plot_kf_series){ rot[j].name[1], n, ratio, rot[j].kf_sdof, 1, j + 1,
-                                            NULL, NULL, 0 };
-            sr[ns++] = (dt_plot_kf_series){ rot[j].name[0], n, ratio, rot[j].kf, 0, j + 1,
-                                            rot[j].brk, rot[j].mark, 0 };
-        }
-        for (int j = 0; j < nrot && seed; j++) {
-            if (nseed[j] == 0) {
-                dt_warn(s, "plot kf: seed %s: no row with x_alpha = %g and eps = %g", seed,
-                        s->p.set[DT_SET_E].xalpha, rot[j].eps);
-                continue;
-            }
-            snprintf(seed_name[j], sizeof seed_name[j], "published, %s", rot[j].tuned ? "tuned"
-                     : rot[j].name[0]);
-            char *comma = rot[j].tuned ? NULL : strstr(seed_name[j], ", coupled");
-            if (comma)
-                *comma = '\0';
-            sr[ns++] = (dt_plot_kf_series){ seed_name[j], nseed[j], seed_r[j], seed_k[j], 0, j + 1,
-                                            NULL, NULL, 1 };
-        }
-        char cas[120], st[200], note[500];
-        cascade_words(s, cas, sizeof cas);
-        structure_words(s, st, sizeof st);
-        snprintf(note, sizeof note, "%s, %s%s", cas, st,
-                 use_main ? ", k_{f,main}" : "");
-        dt_plot_settings ps;
-        plot_settings(s, &ps);
-        char err[1024] = "";
-        dt_plotter *plotter = session_plotter(s);
-        rc = plotter ? plot_result(s, "kf", dt_plot_kf(plotter, &ps, sr, ns, note, err,
-                                                       sizeof err), err)
-                     : 1;
-    }
-    free(buf);
-    free(flags);
-    free(ratio);
+    kf_curves c = { 0 };
+    int rc = kf_compute(s, &r, eps, other, &c);
+    if (!rc)
+        rc = kf_draw(s, &r, &c);
+    free(c.buf);
+    free(c.flags);
+    free(r.ratio);
     return rc;
 }
 

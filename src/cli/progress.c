@@ -62,7 +62,8 @@ void dt_progress_show(dt_progress *pc, double fraction)
 void dt_progress_end(dt_progress *pc)
 {
     if (pc->shown) {
-        fprintf(pc->s->err, "\r%*s\r", pc->shown, "");
+        /* two more: the terminal echoes a Ctrl-C as "^C" after the line */
+        fprintf(pc->s->err, "\r%*s\r", pc->shown + 2, "");
         fflush(pc->s->err);
     }
     pc->shown = 0;

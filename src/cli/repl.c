@@ -192,6 +192,52 @@ static void remember(const char *line, const char *path)
         append_history(1, path);
 }
 
+/* SIGINT and the fatal signals stay blocked (block) except inside pselect()
+ * (waiting: the mask it waits with) and while a command runs, so a Ctrl-C
+ * can never slip in between testing the flag and waiting. */
+static void block_signals(sigset_t *block, sigset_t *waiting)
+{
+    sigemptyset(block);
+    sigaddset(block, SIGINT);
+    for (int i = 0; i < NFATAL; i++)
+        sigaddset(block, fatal_signals[i]);
+    sigprocmask(SIG_BLOCK, block, waiting);
+    sigdelset(waiting, SIGINT);
+    for (int i = 0; i < NFATAL; i++)
+        sigdelset(waiting, fatal_signals[i]);
+}
+
+/* A fatal signal arrived: give the terminal back as it was, keep the
+ * history (history: its file, or NULL), then die of the signal. */
+static void die_of(int sig, const char *history)
+{
+    rl_callback_handler_remove();
+    fflush(stdout);
+    if (history)
+        history_truncate_file(history, HISTORY_MAX);
+    struct sigaction dfl = { 0 };
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    sigaction(sig, &dfl, NULL);
+    sigset_t only;
+    sigemptyset(&only);
+    sigaddset(&only, sig);
+    raise(sig);
+    sigprocmask(SIG_UNBLOCK, &only, NULL);
+    _exit(128 + sig);          /* not reached */
+}
+
+/* Ctrl-C at the prompt: drop the line, start a fresh one. */
+static void drop_line(void)
+{
+    rl_free_line_state();
+    rl_callback_sigcleanup();
+    rl_replace_line("", 0);
+    rl_crlf();
+    rl_on_new_line();
+    rl_redisplay();
+}
+
 int dt_repl(struct dt_session *s, int banner)
 {
     struct repl r = { s, NULL, 0 };
@@ -206,17 +252,8 @@ int dt_repl(struct dt_session *s, int banner)
     sa.sa_handler = on_sigint;
     sigemptyset(&sa.sa_mask);         /* no SA_RESTART: pselect() returns EINTR */
     sigaction(SIGINT, &sa, &old);
-    /* SIGINT stays blocked except inside pselect() and while a command runs,
-     * so a Ctrl-C can never slip in between testing the flag and waiting. */
     sigset_t block, waiting;
-    sigemptyset(&block);
-    sigaddset(&block, SIGINT);
-    for (int i = 0; i < NFATAL; i++)
-        sigaddset(&block, fatal_signals[i]);
-    sigprocmask(SIG_BLOCK, &block, &waiting);
-    sigdelset(&waiting, SIGINT);
-    for (int i = 0; i < NFATAL; i++)
-        sigdelset(&waiting, fatal_signals[i]);
+    block_signals(&block, &waiting);
     struct sigaction old_fatal[NFATAL];
     fatal_handlers(1, old_fatal);
     s->interrupt = &got_sigint;
@@ -236,37 +273,15 @@ int dt_repl(struct dt_session *s, int banner)
         struct timespec tick = { 1, 0 };
         int ready = pselect(fd + 1, &in, NULL, NULL,
                             s->plotter && dt_plotter_gnuplot_pid(s->plotter) > 0 ? &tick : NULL, &waiting);
-        if (got_fatal) {
-            /* Give the terminal back as it was, then die of the signal. */
-            int sig = got_fatal;
-            rl_callback_handler_remove();
-            fflush(stdout);
-            if (have_history)
-                history_truncate_file(path, HISTORY_MAX);
-            struct sigaction dfl = { 0 };
-            dfl.sa_handler = SIG_DFL;
-            sigemptyset(&dfl.sa_mask);
-            sigaction(sig, &dfl, NULL);
-            sigset_t only;
-            sigemptyset(&only);
-            sigaddset(&only, sig);
-            raise(sig);
-            sigprocmask(SIG_UNBLOCK, &only, NULL);
-            _exit(128 + sig);          /* not reached */
-        }
+        if (got_fatal)
+            die_of(got_fatal, have_history ? path : NULL);
         if (ready == 0) {
             dt_plotter_reap(s->plotter);
             continue;
         }
         if (got_sigint) {
-            /* Ctrl-C at the prompt: drop the line, start a fresh one. */
             got_sigint = 0;
-            rl_free_line_state();
-            rl_callback_sigcleanup();
-            rl_replace_line("", 0);
-            rl_crlf();
-            rl_on_new_line();
-            rl_redisplay();
+            drop_line();
             continue;
         }
         if (ready < 0) {

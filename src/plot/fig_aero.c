@@ -10,37 +10,26 @@
 
 static const dtp_figure aero_figure = { "aero", 960, 720, 120, 44 };
 
-dt_plot_status dt_plot_aero(dt_plotter *p, const dt_plot_settings *s,
-                            const dt_plot_aero_data *d, char *err, size_t errlen)
+/* The data: the coefficients as the `aero` command's CSV columns, and the
+ * flagged phases again in a second block (*mblk, -1 when none) drawn with
+ * dots.  *lo, *hi: the range of beta.  Returns the first block. */
+static int aero_blocks(dtp_script *sc, const dt_plot_aero_data *d, int *mblk, double *lo,
+                       double *hi)
 {
-    if (!d || d->n < 1 || !d->beta_deg || !d->coef || d->nres < 0 ||
-        (d->nres > 0 && !d->res_deg) || (unsigned)d->panels > DT_PLOT_AERO_MOMENT) {
-        dtp_seterr(err, errlen, "plot aero: no coefficients to draw");
-        return DT_PLOT_EINVAL;
-    }
-    if (dt_plot_check_text("note", d->note, err, errlen))
-        return DT_PLOT_EINVAL;
-
-    dtp_job job;
-    dt_plot_status st = dtp_begin(p, s, &aero_figure, &job, err, errlen);
-    if (st != DT_PLOT_OK)
-        return st;
-    dtp_script *sc = &job.script;
-
-    /* The columns of the `aero` command's CSV table. */
     int blk = dtp_block_new(sc, "aero", "beta_deg lhh_re lhh_im lha_re lha_im "
                             "lah_re lah_im laa_re laa_im");
     dtp_block_columns(sc, blk, "beta_deg,lhh_re,lhh_im,lha_re,lha_im,lah_re,lah_im,laa_re,laa_im",
                       "coefficients");
-    /* The flagged phases again, as a second block drawn with dots. */
-    int mblk = -1, nmarked = 0;
+    int nmarked = 0;
     for (int i = 0; d->marked && i < d->n; i++)
         nmarked += d->marked[i] != 0;
+    *mblk = -1;
     if (nmarked && !sc->dumb)
-        mblk = dtp_block_new(sc, "rotor", "the rotor's phases: same columns");
-    dtp_block_columns(sc, mblk, "beta_deg,lhh_re,lhh_im,lha_re,lha_im,lah_re,lah_im,laa_re,laa_im",
+        *mblk = dtp_block_new(sc, "rotor", "the rotor's phases: same columns");
+    dtp_block_columns(sc, *mblk, "beta_deg,lhh_re,lhh_im,lha_re,lha_im,lah_re,lah_im,laa_re,laa_im",
                       "rotor phases");
-    double lo = INFINITY, hi = -INFINITY;
+    *lo = INFINITY;
+    *hi = -INFINITY;
     for (int i = 0; i < d->n; i++) {
         const dt_tuned_coefs *c = &d->coef[i];
         double v[9] = { d->beta_deg[i], creal(c->lhh), cimag(c->lhh), creal(c->lha),
@@ -51,21 +40,28 @@ dt_plot_status dt_plot_aero(dt_plotter *p, const dt_plot_settings *s,
                  dtp_num(b[1], v[1]), dtp_num(b[2], v[2]), dtp_num(b[3], v[3]),
                  dtp_num(b[4], v[4]), dtp_num(b[5], v[5]), dtp_num(b[6], v[6]),
                  dtp_num(b[7], v[7]), dtp_num(b[8], v[8]));
-        if (mblk >= 0 && d->marked[i])
-            dtp_rowf(sc, mblk, "%s %s %s %s %s %s %s %s %s\n", b[0], b[1], b[2], b[3], b[4],
+        if (*mblk >= 0 && d->marked[i])
+            dtp_rowf(sc, *mblk, "%s %s %s %s %s %s %s %s %s\n", b[0], b[1], b[2], b[3], b[4],
                      b[5], b[6], b[7], b[8]);
         if (isfinite(v[0])) {
-            lo = fmin(lo, v[0]);
-            hi = fmax(hi, v[0]);
+            *lo = fmin(*lo, v[0]);
+            *hi = fmax(*hi, v[0]);
         }
     }
+    return blk;
+}
 
-    char title[512];
-    dtp_title_text(title, sizeof title, "Tuned aerodynamic coefficients", d->note);
-    dtp_fit_title(&job, title);
+/* What every panel shares: the title (into title), palette, grid, the beta
+ * axis over [lo, hi], and the resonance phases as vertical lines. */
+static void aero_axes(dtp_job *job, const dt_plot_aero_data *d, double lo, double hi,
+                      char *title, size_t len)
+{
+    dtp_script *sc = &job->script;
+    dtp_title_text(title, len, "Tuned aerodynamic coefficients", d->note);
+    dtp_fit_title(job, title);
     dtp_palette(sc);
     dtp_grid_key(sc, "top right");
-    dtp_set_label(sc, "xlabel", job.settings.xlabel, "β (deg)");
+    dtp_set_label(sc, "xlabel", job->settings.xlabel, "β (deg)");
     if (hi - lo > 180)
         dtp_cmdf(sc, "set xtics 60\n");
     if (hi > lo)
@@ -75,8 +71,13 @@ dt_plot_status dt_plot_aero(dt_plotter *p, const dt_plot_settings *s,
         if (isfinite(d->res_deg[r]))
             dtp_cmdf(sc, "set arrow from %s, graph 0 to %s, graph 1 nohead lt 8 lw 1 dt 3\n",
                      dtp_num(a, d->res_deg[r]), a);
+}
 
-    /* all four in 2x2, or one pair stacked with beta shared */
+/* The panels: all four in 2x2, or one pair stacked with beta shared. */
+static void aero_panels(dtp_job *job, const dt_plot_aero_data *d, int blk, int mblk,
+                        const char *title)
+{
+    dtp_script *sc = &job->script;
     int first = d->panels == DT_PLOT_AERO_MOMENT ? 2 : 0;
     int count = d->panels == DT_PLOT_AERO_ALL ? 4 : 2;
     int cols = count == 4 ? 2 : 1;
@@ -86,11 +87,11 @@ dt_plot_status dt_plot_aero(dt_plotter *p, const dt_plot_settings *s,
      * below all panels needs the page's width (a last, empty plot carries
      * it).  The dumb terminal keeps gnuplot's layout and a legend per panel. */
     if (sc->dumb) {
-        dtp_multiplot(sc, 2, cols, job.settings.title, title);
+        dtp_multiplot(sc, 2, cols, job->settings.title, title);
     } else {
         dtp_cmdf(sc, "set multiplot title ");
-        if (job.settings.title && *job.settings.title)
-            dtp_text(sc, "title", job.settings.title);
+        if (job->settings.title && *job->settings.title)
+            dtp_text(sc, "title", job->settings.title);
         else
             dtp_label(sc, title);
         dtp_cmdf(sc, "\nunset key\nset lmargin 9\nset rmargin 3\n");
@@ -107,7 +108,7 @@ dt_plot_status dt_plot_aero(dt_plotter *p, const dt_plot_settings *s,
         char t[128];
         snprintf(t, sizeof t, "%s, %s", panel[k].name, panel[k].meaning);
         dtp_set_label(sc, "title", NULL, t);
-        dtp_set_label(sc, "ylabel", job.settings.ylabel, panel[k].name);
+        dtp_set_label(sc, "ylabel", job->settings.ylabel, panel[k].name);
         int key = 0;
         if (sc->dumb)
             key = dtp_panel_key(sc, slot);
@@ -134,22 +135,49 @@ dt_plot_status dt_plot_aero(dt_plotter *p, const dt_plot_settings *s,
             dtp_cmdf(sc, ", \\\n     NaN with points pt '|' title 'resonance'");
         dtp_cmdf(sc, "\n");
     }
-    if (!sc->dumb) {
-        /* the legend: an empty plot over the whole page, its key centred
-         * at the bottom */
-        dtp_cmdf(sc, "set origin 0,0\nset size 1,1\nunset title\nunset xlabel\nunset ylabel\n"
-                 "unset label\nunset arrow\nunset grid\nunset border\nunset tics\n"
-                 "set lmargin at screen 0.02\nset rmargin at screen 0.98\n"
-                 "set tmargin at screen 0.98\nset bmargin at screen 0.02\n"
-                 "set xrange [0:1]\nset yrange [0:1]\n"
-                 "set key at screen 0.5, screen 0.01 center bottom horizontal samplen 2 box\n"
-                 "plot NaN with lines lt 1 title 'Re', NaN with lines lt 2 dt 2 title 'Im'");
-        if (mblk >= 0)
-            dtp_cmdf(sc, ", NaN with points lt 1 pt 7 ps 0.9 title 'rotor phases'");
-        if (d->nres > 0)
-            dtp_cmdf(sc, ", NaN with lines lt 8 lw 1 dt 3 title 'resonance'");
-        dtp_cmdf(sc, "\n");
+}
+
+/* The one legend of a graphic page: an empty plot over the whole page, its
+ * key centred at the bottom. */
+static void aero_legend(dtp_script *sc, const dt_plot_aero_data *d, int mblk)
+{
+    dtp_cmdf(sc, "set origin 0,0\nset size 1,1\nunset title\nunset xlabel\nunset ylabel\n"
+             "unset label\nunset arrow\nunset grid\nunset border\nunset tics\n"
+             "set lmargin at screen 0.02\nset rmargin at screen 0.98\n"
+             "set tmargin at screen 0.98\nset bmargin at screen 0.02\n"
+             "set xrange [0:1]\nset yrange [0:1]\n"
+             "set key at screen 0.5, screen 0.01 center bottom horizontal samplen 2 box\n"
+             "plot NaN with lines lt 1 title 'Re', NaN with lines lt 2 dt 2 title 'Im'");
+    if (mblk >= 0)
+        dtp_cmdf(sc, ", NaN with points lt 1 pt 7 ps 0.9 title 'rotor phases'");
+    if (d->nres > 0)
+        dtp_cmdf(sc, ", NaN with lines lt 8 lw 1 dt 3 title 'resonance'");
+    dtp_cmdf(sc, "\n");
+}
+
+dt_plot_status dt_plot_aero(dt_plotter *p, const dt_plot_settings *s,
+                            const dt_plot_aero_data *d, char *err, size_t errlen)
+{
+    if (!d || d->n < 1 || !d->beta_deg || !d->coef || d->nres < 0 ||
+        (d->nres > 0 && !d->res_deg) || (unsigned)d->panels > DT_PLOT_AERO_MOMENT) {
+        dtp_seterr(err, errlen, "plot aero: no coefficients to draw");
+        return DT_PLOT_EINVAL;
     }
-    dtp_cmdf(sc, "unset multiplot\n");
+    if (dt_plot_check_text("note", d->note, err, errlen))
+        return DT_PLOT_EINVAL;
+
+    dtp_job job;
+    dt_plot_status st = dtp_begin(p, s, &aero_figure, &job, err, errlen);
+    if (st != DT_PLOT_OK)
+        return st;
+    int mblk;
+    double lo, hi;
+    int blk = aero_blocks(&job.script, d, &mblk, &lo, &hi);
+    char title[512];
+    aero_axes(&job, d, lo, hi, title, sizeof title);
+    aero_panels(&job, d, blk, mblk, title);
+    if (!job.script.dumb)
+        aero_legend(&job.script, d, mblk);
+    dtp_cmdf(&job.script, "unset multiplot\n");
     return dtp_finish(p, &job, err, errlen);
 }
