@@ -41,6 +41,12 @@ static double phase_deg(const dt_flutter_problem *p, int r)
     return dt_phase_deg(p->per, r, p->cascade.blades);
 }
 
+/* The name of a phase of p: beta (tuned) or Phi (alternate blades). */
+static const char *phase_name(const dt_flutter_problem *p)
+{
+    return p->per == 1 ? "beta" : "Phi";
+}
+
 static const char *rotor_words(const dt_flutter_problem *p)
 {
     return p->per == 1 ? "tuned rotor, beta = 360 r/N"
@@ -134,12 +140,12 @@ int cmd_modes(struct dt_session *s, int argc, char **argv)
     if (growing)
         dt_table_note(s, "GROWS: %d of the %d modes grow at k = %g (flutter); the least stable is "
                       "%s at %s = %g deg, damping %.4g.",
-                      growing, np * nm, k, type_name(lm->type), p.per == 1 ? "beta" : "Phi",
+                      growing, np * nm, k, type_name(lm->type), phase_name(&p),
                       phase_deg(&p, least_r), lm->damping);
     else
         dt_table_note(s, "No mode grows at k = %g; the least stable is %s at %s = %g deg, "
                       "damping %.4g.",
-                      k, type_name(lm->type), p.per == 1 ? "beta" : "Phi",
+                      k, type_name(lm->type), phase_name(&p),
                       phase_deg(&p, least_r), lm->damping);
     if (resonant)
         dt_table_note(s, "resonance: the phase lies within 1 deg of an acoustic resonance at "
@@ -241,7 +247,7 @@ static void boundary_note(struct dt_session *s, const dt_flutter_problem *p, con
     }
     const dt_flutter_interval *iv = &b->iv[0];
     dt_table_note(s, "%s = %.6g: %s at %s = %g deg, omega/omega_alpha = %.5g%s", name, b->kf,
-                  type_name(iv->type), p->per == 1 ? "beta" : "Phi",
+                  type_name(iv->type), phase_name(p),
                   phase_deg(p, iv->phase_index), creal(iv->omega),
                   iv->resonance ? ", resonance-driven" : "");
 }
@@ -821,7 +827,7 @@ static void other_interval_clause(const dt_flutter_problem *p, const dt_flutter_
                                   size_t len)
 {
     const dt_flutter_boundary *b = &r->strict, *m = &r->main;
-    const char *ph = p->per == 1 ? "beta" : "Phi";
+    const char *ph = phase_name(p);
     const dt_flutter_interval *other = NULL;
     for (int i = 0; i < b->n; i++) {
         const dt_flutter_interval *iv = &b->iv[i];
@@ -862,7 +868,7 @@ static void mode_switch_clause(const dt_flutter_problem *p, const dt_flutter_opt
 {
     const dt_flutter_boundary *b = &r->strict, *m = &r->main;
     const dt_flutter_interval *crit = &m->iv[0];
-    const char *ph = p->per == 1 ? "beta" : "Phi";
+    const char *ph = phase_name(p);
     const dt_flutter_interval *same = NULL;
     for (int i = 0; i < b->n; i++)
         if (strcmp(type_name(b->iv[i].type), ref->mode) == 0 &&
@@ -913,7 +919,7 @@ static void off_reason(const dt_flutter_problem *p, const dt_flutter_opts *o,
                        const ratio_row *next, char *buf, size_t len)
 {
     const dt_flutter_boundary *m = &r->main;
-    const char *ph = p->per == 1 ? "beta" : "Phi";
+    const char *ph = phase_name(p);
     buf[0] = '\0';
     if (isnan(m->kf)) {
         clause(buf, len, "no main boundary in krange (%s)", no_kf_words(m));

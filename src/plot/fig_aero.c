@@ -57,9 +57,7 @@ static void aero_axes(dtp_job *job, const dt_plot_aero_data *d, double lo, doubl
                       char *title, size_t len)
 {
     dtp_script *sc = &job->script;
-    dtp_title_text(title, len, "Tuned aerodynamic coefficients", d->note);
-    dtp_fit_title(job, title);
-    dtp_palette(sc);
+    dtp_job_title(job, "Tuned aerodynamic coefficients", d->note, title, len);
     dtp_grid_key(sc, "top right");
     dtp_set_label(sc, "xlabel", job->settings.xlabel, "β (deg)");
     if (hi - lo > 180)

@@ -161,10 +161,7 @@ dt_plot_status dt_plot_kf(dt_plotter *p, const dt_plot_settings *s,
         return st;
     dtp_script *sc = &job.script;
     char title[512];
-    dtp_title_text(title, sizeof title, "Critical reduced frequency", note);
-    dtp_fit_title(&job, title);
-
-    dtp_palette(sc);
+    dtp_job_title(&job, "Critical reduced frequency", note, title, sizeof title);
     dtp_set_label(sc, "title", job.settings.title, title);
     dtp_set_label(sc, "xlabel", job.settings.xlabel, "ω_h/ω_α");
     dtp_set_label(sc, "ylabel", job.settings.ylabel, "k_f = ωC/U");

@@ -44,9 +44,7 @@ dt_plot_status dt_plot_pressure(dt_plotter *p, const dt_plot_settings *s,
     }
 
     char title[512];
-    dtp_title_text(title, sizeof title, "Pressure jump along the chord", d->note);
-    dtp_fit_title(&job, title);
-    dtp_palette(sc);
+    dtp_job_title(&job, "Pressure jump along the chord", d->note, title, sizeof title);
     dtp_grid_key(sc, "top right");
     dtp_cmdf(sc, "set xrange [0:1]\n");
     dtp_set_label(sc, "xlabel", job.settings.xlabel, "x/C");

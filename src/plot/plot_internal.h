@@ -206,6 +206,11 @@ dt_plot_status dtp_begin(dt_plotter *p, const dt_plot_settings *s,
  * when given, else builtin, markup braces dropped) fits; a size the user
  * chose is kept. */
 void dtp_fit_title(dtp_job *job, const char *builtin);
+/* What every figure starts with: its title in title (builtin, then the
+ * note: dtp_title_text), the page fitted to it (dtp_fit_title), and the
+ * palette. */
+void dtp_job_title(dtp_job *job, const char *builtin, const char *note, char *title,
+                   size_t len);
 /* Render the built job and release it.  Returns a status. */
 dt_plot_status dtp_finish(dt_plotter *p, dtp_job *job, char *err, size_t errlen);
 

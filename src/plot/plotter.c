@@ -337,6 +337,14 @@ void dtp_fit_title(dtp_job *job, const char *builtin)
         job->width = cols + 4 > 1000 ? 1000 : cols + 4;
 }
 
+void dtp_job_title(dtp_job *job, const char *builtin, const char *note, char *title,
+                   size_t len)
+{
+    dtp_title_text(title, len, builtin, note);
+    dtp_fit_title(job, title);
+    dtp_palette(&job->script);
+}
+
 dt_plot_status dt_plot_prepare(dt_plotter *p, const dt_plot_settings *s, char *err,
                                size_t errlen)
 {
