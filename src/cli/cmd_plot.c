@@ -221,6 +221,15 @@ static const char *did_you_mean(const char *best, char *buf, size_t len)
 
 /* ---- plot aero ---- */
 
+/* The words of each figure (NULL-terminated): its row in dt_figures[]
+ * gives them to completion, and its "did you mean" reads them. */
+static const char *const aero_words[] = { "lift", "moment", "all", NULL };
+static const char *const locus_words[] = { "bending", "torsion", NULL };
+static const char *const kf_words[] = { "detuned", "alone", "main", "seed", NULL };
+static const char *const kf_file_words[] = { "seed", NULL };   /* followed by a FILE */
+static const char *const pressure_words[] = { "even", "odd", NULL };
+static const char *const no_words[] = { NULL };
+
 static int by_value(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
@@ -318,11 +327,10 @@ static int plot_aero(struct dt_session *s, int argc, char **argv)
         else if (strcmp(argv[0], "moment") == 0)
             panels = DT_PLOT_AERO_MOMENT;
         else if (strcmp(argv[0], "all") != 0) {
-            static const char *const words[] = { "lift", "moment", "all", NULL };
             char shown[80], hint[80];
             return dt_error(s, "plot aero: '%s' is not lift, moment or all%s",
                             dt_printable(argv[0], shown, sizeof shown),
-                            did_you_mean(dt_suggest_among(argv[0], words), hint, sizeof hint));
+                            did_you_mean(dt_suggest_among(argv[0], aero_words), hint, sizeof hint));
         }
     }
     double eps = s->p.cascade.detuning;
@@ -614,12 +622,11 @@ static int kf_args(struct dt_session *s, int argc, char **argv, kf_request *r)
         } else if (strcmp(argv[i], "seed") == 0 && i + 1 < argc) {
             r->seed = argv[++i];
         } else {
-            static const char *const words[] = { "detuned", "alone", "main", "seed", NULL };
             char shown[80], hint[80];
             return dt_error(s, "plot kf: unexpected '%s'%s; usage: plot kf [FROM TO STEP] "
                             "[detuned EPS|alone] [main] [seed FILE]",
                             dt_printable(argv[i], shown, sizeof shown),
-                            did_you_mean(dt_suggest_among(argv[i], words), hint, sizeof hint));
+                            did_you_mean(dt_suggest_among(argv[i], kf_words), hint, sizeof hint));
         }
     }
     if (r->alone && !isnan(r->other))
@@ -774,11 +781,10 @@ static int plot_pressure(struct dt_session *s, int argc, char **argv)
             number_arg(s, "pressure", "PHASE", argv[i], &phase_deg);
             have_phase = 1;
         } else {
-            static const char *const words[] = { "even", "odd", NULL };
             char hint[80];
             return dt_error(s, "plot pressure: unexpected '%s'%s; usage: plot pressure [PHASE] "
                             "[even|odd]", dt_printable(argv[i], shown, sizeof shown),
-                            did_you_mean(dt_suggest_among(argv[i], words), hint, sizeof hint));
+                            did_you_mean(dt_suggest_among(argv[i], pressure_words), hint, sizeof hint));
         }
     }
     double k = s->p.k;
@@ -845,10 +851,10 @@ static int plot_pressure(struct dt_session *s, int argc, char **argv)
 /* ---- the command ---- */
 
 const dt_figure dt_figures[] = {
-    { "aero", plot_aero, "lift moment all", "" },
-    { "locus", plot_locus, "bending torsion", "" },
-    { "kf", plot_kf, "detuned alone main", "seed" },
-    { "pressure", plot_pressure, "even odd", "" },
+    { "aero", plot_aero, aero_words, no_words },
+    { "locus", plot_locus, locus_words, no_words },
+    { "kf", plot_kf, kf_words, kf_file_words },
+    { "pressure", plot_pressure, pressure_words, no_words },
 };
 
 const dt_names dt_figure_names = {

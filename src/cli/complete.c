@@ -81,20 +81,18 @@ static void complete_set(dt_strv *a, int argc, char **argv, const char *text)
     offer_params(a, text);
 }
 
-/* After `plot`: the figure (dt_figures[]), then the words of that figure,
- * `data` (every figure's), and a file name after the words that take one.
- * words[0] is "plot". */
-static void complete_words(dt_strv *a, const char *list, const char *text);
-
-static int has_word(const char *list, const char *word)
+/* 1 when word is one of the NULL-terminated words. */
+static int has_word(const char *const *words, const char *word)
 {
-    size_t n = strlen(word);
-    for (const char *p = list; (p = strstr(p, word)); p += n)
-        if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0'))
+    for (int i = 0; words[i]; i++)
+        if (strcmp(words[i], word) == 0)
             return 1;
     return 0;
 }
 
+/* After `plot`: the figure (dt_figures[]), then the words of that figure,
+ * `data` (every figure's), and a file name after the words that take one.
+ * argv[0] is "plot". */
 static void complete_plot(dt_strv *a, int argc, char **argv, const char *text, int *files)
 {
     if (argc == 1) {
@@ -111,8 +109,8 @@ static void complete_plot(dt_strv *a, int argc, char **argv, const char *text, i
         *files = 1;
         return;
     }
-    complete_words(a, f->words, text);
-    complete_words(a, f->file_words, text);
+    for (int i = 0; f->words[i]; i++)
+        offer(a, text, f->words[i]);
     offer(a, text, "data");
 }
 

@@ -15,7 +15,7 @@
  *      cli/solver.h (long computations with the progress line of
  *      cli/progress.h, stopping at Ctrl-C), and hands the data to
  *      dt_plot_NAME; then its row in dt_figures[] below the others, with
- *      the words completion offers;
+ *      its words (completion offers them; its "did you mean" reads them);
  *   3. the words for people: its section in help/plot.txt and in
  *      man/detune.1 (plot), and a test that draws it on the dumb terminal
  *      (tests/plot_dumb.c through the plot layer, tests/plotfigs.sh through
@@ -36,9 +36,10 @@ typedef struct {
     /* Draw it from the words after the name (`data FILE` taken out and
      * handled for every figure).  Returns 0, or 1 after reporting. */
     int (*draw)(struct dt_session *s, int argc, char **argv);
-    const char *words;        /* the words it takes, space-separated, for
-                               * completion: "lift moment all" */
-    const char *file_words;   /* those followed by a file name: "seed" */
+    const char *const *words;        /* the words it takes, NULL-terminated
+                                      * (completion; its "did you mean") */
+    const char *const *file_words;   /* those of them followed by a file
+                                      * name ("seed") */
 } dt_figure;
 
 extern const dt_figure dt_figures[];
