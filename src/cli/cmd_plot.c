@@ -12,6 +12,7 @@
  * here is ever passed to gnuplot as a command. */
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,8 +20,10 @@
 #include <unistd.h>
 
 #include "cli/commands.h"
+#include "cli/figures.h"
 #include "cli/params.h"
 #include "cli/parse.h"
+#include "cli/progress.h"
 #include "cli/session.h"
 #include "cli/locus.h"
 #include "cli/solver.h"
@@ -53,8 +56,7 @@ static void on_output(void *ctx, const char *text, size_t len)
 /* Ctrl-C at the prompt (s->interrupt) also stops a wait on gnuplot. */
 static int plot_interrupted(void *ctx)
 {
-    const struct dt_session *s = ctx;
-    return s->interrupt && *s->interrupt;
+    return dt_interrupted(ctx);
 }
 
 /* The session's plotter, made on first use; NULL after reporting. */
@@ -129,49 +131,6 @@ static int plot_result(struct dt_session *s, const char *what, dt_plot_status st
 }
 
 /* ---- what every figure shares ---- */
-
-/* 1 when Ctrl-C was pressed at the prompt during this command. */
-static int stop_requested(const struct dt_session *s)
-{
-    return s->interrupt && *s->interrupt;
-}
-
-/* The context of the core's hooks (dt_flutter_hooks) for a long figure:
- * the session to poll for Ctrl-C, and a percentage on the terminal while it
- * is computed at the prompt (never in batch runs, whose stderr is for
- * messages). */
-typedef struct {
-    struct dt_session *s;
-    const char *what;
-    int shown;            /* last percentage printed, -1 none */
-    double base, span;    /* this computation's share of the figure's work */
-} progress_line;
-
-static int on_interrupt(void *ctx)
-{
-    const progress_line *pl = ctx;
-    return stop_requested(pl->s);
-}
-
-static void on_progress(void *ctx, double done)
-{
-    progress_line *pl = ctx;
-    int pc = (int)(100 * (pl->base + pl->span * done));
-    if (!pl->s->interrupt || !isatty(fileno(pl->s->err)) || pc == pl->shown)
-        return;
-    pl->shown = pc;
-    fprintf(pl->s->err, "\rplot %s: %3d%% (Ctrl-C stops)", pl->what, pc);
-    fflush(pl->s->err);
-}
-
-static void progress_done(progress_line *pl)
-{
-    if (pl->shown >= 0) {
-        fprintf(pl->s->err, "\r%*s\r", 40, "");
-        fflush(pl->s->err);
-        pl->shown = -1;
-    }
-}
 
 static int is_cascade_b(const dt_cascade *c)
 {
@@ -251,11 +210,9 @@ static int range_args(struct dt_session *s, const char *cmd, char **argv, double
     return 0;
 }
 
-/* " (did you mean 'W'?)" for a word that is none of words, "" when none is
- * close; in buf. */
-static const char *did_you_mean(const char *word, const char *const *words, char *buf, size_t len)
+/* " (did you mean 'BEST'?)" in buf, or "" when best is NULL (nothing close). */
+static const char *did_you_mean(const char *best, char *buf, size_t len)
 {
-    const char *best = dt_suggest_among(word, words);
     buf[0] = '\0';
     if (best)
         snprintf(buf, len, " (did you mean '%s'?)", best);
@@ -263,6 +220,15 @@ static const char *did_you_mean(const char *word, const char *const *words, char
 }
 
 /* ---- plot aero ---- */
+
+/* The words of each figure (NULL-terminated): its row in dt_figures[]
+ * gives them to completion, and its "did you mean" reads them. */
+static const char *const aero_words[] = { "lift", "moment", "all", NULL };
+static const char *const locus_words[] = { "bending", "torsion", NULL };
+static const char *const kf_words[] = { "detuned", "alone", "main", "seed", NULL };
+static const char *const kf_file_words[] = { "seed", NULL };   /* followed by a FILE */
+static const char *const pressure_words[] = { "even", "odd", NULL };
+static const char *const no_words[] = { NULL };
 
 static int by_value(const void *a, const void *b)
 {
@@ -300,7 +266,7 @@ static int draw_aero(struct dt_session *s, dt_plot_aero_panels panels, const cha
     for (int d = 0; d <= 360; d++)
         beta[n++] = d;
     for (int r = 0; r < c->blades; r++)
-        beta[n++] = 360.0 * r / c->blades;
+        beta[n++] = dt_phase_deg(1, r, c->blades);
     for (int i = 0; i < nres; i++)
         for (int j = 0; j < 3; j++)
             for (int side = -1; side <= 1; side += 2) {
@@ -316,7 +282,7 @@ static int draw_aero(struct dt_session *s, dt_plot_aero_panels panels, const cha
     n = m;
     int rc = 0, kept = 0;
     for (int i = 0; i < n && !rc; i++) {
-        if (stop_requested(s)) {
+        if (dt_interrupted(s)) {
             rc = dt_error(s, "plot aero: interrupted");
             break;
         }
@@ -361,11 +327,10 @@ static int plot_aero(struct dt_session *s, int argc, char **argv)
         else if (strcmp(argv[0], "moment") == 0)
             panels = DT_PLOT_AERO_MOMENT;
         else if (strcmp(argv[0], "all") != 0) {
-            static const char *const words[] = { "lift", "moment", "all", NULL };
             char shown[80], hint[80];
             return dt_error(s, "plot aero: '%s' is not lift, moment or all%s",
                             dt_printable(argv[0], shown, sizeof shown),
-                            did_you_mean(argv[0], words, hint, sizeof hint));
+                            did_you_mean(dt_suggest_among(argv[0], aero_words), hint, sizeof hint));
         }
     }
     double eps = s->p.cascade.detuning;
@@ -415,12 +380,13 @@ static int plot_locus(struct dt_session *s, int argc, char **argv)
         free(k);
         return 1;
     }
-    progress_line pl = { s, "locus", -1, 0, 1 };
-    dt_flutter_hooks h = { on_interrupt, on_progress, &pl };
+    dt_progress pl;
+    dt_progress_start(&pl, s, "plot locus", 0, NULL);
+    dt_flutter_hooks h = dt_progress_hooks(&pl);
     dt_plot_locus_point *pt = NULL;
     int n = 0, at = 0, rc = 0;
     dt_status lst = dt_locus_points(&p, nk, k, only, &h, &pt, &n, &at);
-    progress_done(&pl);
+    dt_progress_end(&pl);
     if (lst != DT_OK)
         rc = lst == DT_EINTERRUPT ? dt_error(s, "plot locus: interrupted")
            : lst == DT_ENOMEM    ? dt_error(s, "out of memory")
@@ -502,7 +468,7 @@ static void kf_gaps(struct dt_session *s, const char *name, const double *ratio,
 
 /* Sweep the session's rotor with its detuning replaced by eps. */
 static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ratio,
-                       int use_main, kf_rotor *out, progress_line *pl)
+                       int use_main, kf_rotor *out, dt_progress *pl)
 {
     double saved = s->p.cascade.detuning;
     s->p.cascade.detuning = eps;
@@ -514,10 +480,10 @@ static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ra
     if (!rc) {
         dt_flutter_opts o;
         dt_session_flutter_opts(s, &o);
-        dt_flutter_hooks h = { on_interrupt, on_progress, pl };
+        dt_flutter_hooks h = dt_progress_hooks(pl);
         dt_status st = dt_flutter_sweep_ratio(&p, &o, &h, n, ratio, rows, NULL);
         if (st != DT_OK) {
-            progress_done(pl);
+            dt_progress_end(pl);
             rc = st == DT_EINTERRUPT ? dt_error(s, "plot kf: interrupted")
                                      : dt_error(s, "plot kf: the flutter search failed: %s",
                                                 dt_strerror(st));
@@ -550,7 +516,7 @@ static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ra
                                p0->iv[0].type != b->iv[0].type);
             }
         }
-        progress_done(pl);
+        dt_progress_end(pl);
         kf_gaps(s, out->name[0], ratio, rows, n, use_main, 0);
         kf_gaps(s, out->name[1], ratio, rows, n, use_main, 1);
     }
@@ -608,147 +574,191 @@ static int read_seed(struct dt_session *s, const char *path, double xalpha, doub
     return n;
 }
 
-static int plot_kf(struct dt_session *s, int argc, char **argv)
+/* What `plot kf` was asked for. */
+typedef struct {
+    double *ratio;        /* the ratios (malloc'd) */
+    int n;
+    double other;         /* the comparison rotor's detuning, NAN: none */
+    int alone, use_main;
+    const char *seed;     /* seed FILE, or NULL */
+} kf_request;
+
+/* detuned EPS: the same words as set detuning (10% is 0.1).  Returns 0, or
+ * 1 after reporting. */
+static int kf_detuned_arg(struct dt_session *s, const char *w, double *eps)
 {
-    double *ratio = NULL;
-    int n = 0, i = 0;
+    char word[64];
+    size_t len = strlen(w);
+    int percent = len > 1 && len < sizeof word && w[len - 1] == '%';
+    snprintf(word, sizeof word, "%.*s", percent ? (int)(len - 1) : (int)len, w);
+    if (number_arg(s, "kf", "detuned EPS", percent ? word : w, eps))
+        return 1;
+    if (percent)
+        *eps /= 100;
+    if (!(*eps >= 0 && *eps < 1))
+        return dt_error(s, "plot kf: detuned %g is out of range: EPS must be in [0, 1)", *eps);
+    return 0;
+}
+
+/* The words of plot kf into r (r->ratio malloc'd: the caller frees it, also
+ * on failure).  Returns 0, or 1 after reporting. */
+static int kf_args(struct dt_session *s, int argc, char **argv, kf_request *r)
+{
+    *r = (kf_request){ NULL, 0, NAN, 0, 0, NULL };
+    int i = 0;
     if (argc >= 3 && is_number(argv[0])) {
-        if (range_args(s, "kf", argv, 0.0, INFINITY, "", &ratio, &n))
+        if (range_args(s, "kf", argv, 0.0, INFINITY, "", &r->ratio, &r->n))
             return 1;
         i = 3;
     }
-    double other = NAN;   /* the comparison rotor's detuning, NAN: none */
-    int alone = 0, use_main = 0;
-    const char *seed = NULL;
-    double eps = s->p.cascade.detuning;
     for (; i < argc; i++) {
-        char shown[80];
         if (strcmp(argv[i], "detuned") == 0 && i + 1 < argc) {
-            /* the same words as set detuning: 10% is 0.1 */
-            char word[64];
-            const char *w = argv[++i];
-            size_t len = strlen(w);
-            int percent = len > 1 && len < sizeof word && w[len - 1] == '%';
-            snprintf(word, sizeof word, "%.*s", percent ? (int)(len - 1) : (int)len, w);
-            if (number_arg(s, "kf", "detuned EPS", percent ? word : w, &other)) {
-                free(ratio);
+            if (kf_detuned_arg(s, argv[++i], &r->other))
                 return 1;
-            }
-            if (percent)
-                other /= 100;
-            if (!(other >= 0 && other < 1)) {
-                free(ratio);
-                return dt_error(s, "plot kf: detuned %g is out of range: EPS must be in [0, 1)",
-                                other);
-            }
         } else if (strcmp(argv[i], "alone") == 0) {
-            alone = 1;
+            r->alone = 1;
         } else if (strcmp(argv[i], "main") == 0) {
-            use_main = 1;
+            r->use_main = 1;
         } else if (strcmp(argv[i], "seed") == 0 && i + 1 < argc) {
-            seed = argv[++i];
+            r->seed = argv[++i];
         } else {
-            static const char *const words[] = { "detuned", "alone", "main", "seed", NULL };
-            char hint[80];
-            free(ratio);
+            char shown[80], hint[80];
             return dt_error(s, "plot kf: unexpected '%s'%s; usage: plot kf [FROM TO STEP] "
-                            "[detuned EPS|alone] [main] [seed FILE]", dt_printable(argv[i], shown, sizeof shown),
-                            did_you_mean(argv[i], words, hint, sizeof hint));
+                            "[detuned EPS|alone] [main] [seed FILE]",
+                            dt_printable(argv[i], shown, sizeof shown),
+                            did_you_mean(dt_suggest_among(argv[i], kf_words), hint, sizeof hint));
         }
     }
-    if (alone && !isnan(other)) {
-        free(ratio);
+    if (r->alone && !isnan(r->other))
         return dt_error(s, "plot kf: 'alone' and 'detuned EPS' contradict each other");
-    }
-    if (!ratio) {
-        n = 20;   /* omega_h/omega_alpha 0.1, 0.2, ... 2 */
-        if (!(ratio = malloc(sizeof *ratio * (size_t)n)))
+    if (!r->ratio) {
+        r->n = 20;   /* omega_h/omega_alpha 0.1, 0.2, ... 2 */
+        if (!(r->ratio = malloc(sizeof *r->ratio * (size_t)r->n)))
             return dt_error(s, "out of memory");
-        for (int j = 0; j < n; j++)
-            ratio[j] = 0.1 * (j + 1);
+        for (int j = 0; j < r->n; j++)
+            r->ratio[j] = 0.1 * (j + 1);
+    }
+    return 0;
+}
+
+enum { SEED_MAX = 200 };   /* published points read per rotor */
+
+/* The rotors' curves and published points, in one allocation. */
+typedef struct {
+    int nrot;             /* 1, or 2 with a comparison rotor */
+    kf_rotor rot[2];
+    double *seed_r[2], *seed_k[2];
+    int nseed[2];
+    double *buf;
+    unsigned char *flags;
+} kf_curves;
+
+/* Sweep the session's rotor (eps) and the comparison one (other, NAN:
+ * none), reading the published points of each when r->seed is given.
+ * Returns 0, or 1 after reporting; c->buf and c->flags are the caller's to
+ * free either way. */
+static int kf_compute(struct dt_session *s, const kf_request *r, double eps, double other,
+                      kf_curves *c)
+{
+    int n = r->n;
+    c->nrot = isnan(other) || other == eps ? 1 : 2;
+    c->buf = malloc(sizeof *c->buf * ((size_t)n * 4 + 4 * SEED_MAX));
+    c->flags = malloc((size_t)n * 4);
+    if (!c->buf || !c->flags)
+        return dt_error(s, "out of memory");
+    c->seed_r[0] = c->buf + (size_t)n * 4;
+    c->seed_r[1] = c->seed_r[0] + SEED_MAX;
+    c->seed_k[0] = c->seed_r[1] + SEED_MAX;
+    c->seed_k[1] = c->seed_k[0] + SEED_MAX;
+    c->nseed[0] = c->nseed[1] = 0;
+    dt_progress pl;
+    dt_progress_start(&pl, s, "plot kf", 0, NULL);
+    for (int j = 0; j < c->nrot; j++) {
+        kf_rotor *rot = &c->rot[j];
+        rot->eps = j == 0 ? eps : other;
+        rot->kf = c->buf + (size_t)n * 2 * j;
+        rot->kf_sdof = rot->kf + n;
+        rot->brk = c->flags + (size_t)n * 2 * j;
+        rot->mark = rot->brk + n;
+        if (r->seed && (c->nseed[j] = read_seed(s, r->seed, s->p.set[DT_SET_E].xalpha,
+                                                rot->eps, c->seed_r[j], c->seed_k[j],
+                                                SEED_MAX)) < 0)
+            return 1;
+        pl.base = (double)j / c->nrot;
+        pl.span = 1.0 / c->nrot;
+        if (sweep_rotor(s, rot->eps, n, r->ratio, r->use_main, rot, &pl))
+            return 1;
+    }
+    return 0;
+}
+
+/* The series of the figure (the tuned rotor last, on top of the detuned
+ * one; the published points after the curves) and the drawing. */
+static int kf_draw(struct dt_session *s, const kf_request *r, kf_curves *c)
+{
+    dt_plot_kf_series sr[6];
+    char seed_name[2][120];
+    int ns = 0, n = r->n;
+    int order[2] = { 0, 1 };
+    if (c->nrot == 2 && c->rot[0].tuned) {
+        order[0] = 1;
+        order[1] = 0;
+    }
+    for (int o = 0; o < c->nrot; o++) {
+        const kf_rotor *rot = &c->rot[order[o]];
+        int color = order[o] + 1;
+        sr[ns++] = (dt_plot_kf_series){ rot->name[1], n, r->ratio, rot->kf_sdof, 1, color,
+                                        NULL, NULL, 0 };
+        sr[ns++] = (dt_plot_kf_series){ rot->name[0], n, r->ratio, rot->kf, 0, color,
+                                        rot->brk, rot->mark, 0 };
+    }
+    for (int j = 0; j < c->nrot && r->seed; j++) {
+        const kf_rotor *rot = &c->rot[j];
+        if (c->nseed[j] == 0) {
+            dt_warn(s, "plot kf: seed %s: no row with x_alpha = %g and eps = %g", r->seed,
+                    s->p.set[DT_SET_E].xalpha, rot->eps);
+            continue;
+        }
+        snprintf(seed_name[j], sizeof seed_name[j], "published, %s",
+                 rot->tuned ? "tuned" : rot->name[0]);
+        char *comma = rot->tuned ? NULL : strstr(seed_name[j], ", coupled");
+        if (comma)
+            *comma = '\0';
+        sr[ns++] = (dt_plot_kf_series){ seed_name[j], c->nseed[j], c->seed_r[j], c->seed_k[j],
+                                        0, j + 1, NULL, NULL, 1 };
+    }
+    char cas[120], st[200], note[500];
+    cascade_words(s, cas, sizeof cas);
+    structure_words(s, st, sizeof st);
+    snprintf(note, sizeof note, "%s, %s%s", cas, st, r->use_main ? ", k_{f,main}" : "");
+    dt_plot_settings ps;
+    plot_settings(s, &ps);
+    char err[1024] = "";
+    dt_plotter *plotter = session_plotter(s);
+    return plotter ? plot_result(s, "kf", dt_plot_kf(plotter, &ps, sr, ns, note, err,
+                                                     sizeof err), err)
+                   : 1;
+}
+
+static int plot_kf(struct dt_session *s, int argc, char **argv)
+{
+    kf_request r;
+    if (kf_args(s, argc, argv, &r)) {
+        free(r.ratio);
+        return 1;
     }
     /* The current rotor, then the one it is compared with: the tuned rotor
      * for a detuned one, unless told otherwise. */
-    if (isnan(other) && !alone && eps != 0.0)
+    double eps = s->p.cascade.detuning, other = r.other;
+    if (isnan(other) && !r.alone && eps != 0.0)
         other = 0.0;
-    int nrot = isnan(other) || other == eps ? 1 : 2;
-    kf_rotor rot[2];
-    enum { SEED_MAX = 200 };
-    double *buf = malloc(sizeof *buf * ((size_t)n * 4 + 4 * SEED_MAX));
-    unsigned char *flags = malloc((size_t)n * 4);
-    if (!buf || !flags) {
-        free(buf);
-        free(flags);
-        free(ratio);
-        return dt_error(s, "out of memory");
-    }
-    double *seed_r[2] = { buf + (size_t)n * 4, buf + (size_t)n * 4 + SEED_MAX };
-    double *seed_k[2] = { seed_r[1] + SEED_MAX, seed_r[1] + 2 * SEED_MAX };
-    int nseed[2] = { 0, 0 };
-    progress_line pl = { s, "kf", -1, 0, 1 };
-    int rc = 0;
-    for (int j = 0; j < nrot && !rc; j++) {
-        rot[j].eps = j == 0 ? eps : other;
-        rot[j].kf = buf + (size_t)n * 2 * j;
-        rot[j].kf_sdof = rot[j].kf + n;
-        rot[j].brk = flags + (size_t)n * 2 * j;
-        rot[j].mark = rot[j].brk + n;
-        if (seed && (nseed[j] = read_seed(s, seed, s->p.set[DT_SET_E].xalpha, rot[j].eps,
-                                          seed_r[j], seed_k[j], SEED_MAX)) < 0) {
-            rc = 1;
-            break;
-        }
-        pl.base = (double)j / nrot;
-        pl.span = 1.0 / nrot;
-        rc = sweep_rotor(s, rot[j].eps, n, ratio, use_main, &rot[j], &pl);
-    }
-    if (!rc) {
-        dt_plot_kf_series sr[6];
-        char seed_name[2][120];
-        int ns = 0;
-        /* the tuned rotor last, on top of the detuned one */
-        int order[2] = { 0, 1 };
-        if (nrot == 2 && rot[0].tuned) {
-            order[0] = 1;
-            order[1] = 0;
-        }
-        for (int o = 0; o < nrot; o++) {
-            int j = order[o];
-            sr[ns++] = (dt_plot_kf_series){ rot[j].name[1], n, ratio, rot[j].kf_sdof, 1, j + 1,
-                                            NULL, NULL, 0 };
-            sr[ns++] = (dt_plot_kf_series){ rot[j].name[0], n, ratio, rot[j].kf, 0, j + 1,
-                                            rot[j].brk, rot[j].mark, 0 };
-        }
-        for (int j = 0; j < nrot && seed; j++) {
-            if (nseed[j] == 0) {
-                dt_warn(s, "plot kf: seed %s: no row with x_alpha = %g and eps = %g", seed,
-                        s->p.set[DT_SET_E].xalpha, rot[j].eps);
-                continue;
-            }
-            snprintf(seed_name[j], sizeof seed_name[j], "published, %s", rot[j].tuned ? "tuned"
-                     : rot[j].name[0]);
-            char *comma = rot[j].tuned ? NULL : strstr(seed_name[j], ", coupled");
-            if (comma)
-                *comma = '\0';
-            sr[ns++] = (dt_plot_kf_series){ seed_name[j], nseed[j], seed_r[j], seed_k[j], 0, j + 1,
-                                            NULL, NULL, 1 };
-        }
-        char cas[120], st[200], note[500];
-        cascade_words(s, cas, sizeof cas);
-        structure_words(s, st, sizeof st);
-        snprintf(note, sizeof note, "%s, %s%s", cas, st,
-                 use_main ? ", k_{f,main}" : "");
-        dt_plot_settings ps;
-        plot_settings(s, &ps);
-        char err[1024] = "";
-        dt_plotter *plotter = session_plotter(s);
-        rc = plotter ? plot_result(s, "kf", dt_plot_kf(plotter, &ps, sr, ns, note, err,
-                                                       sizeof err), err)
-                     : 1;
-    }
-    free(buf);
-    free(flags);
-    free(ratio);
+    kf_curves c = { 0 };
+    int rc = kf_compute(s, &r, eps, other, &c);
+    if (!rc)
+        rc = kf_draw(s, &r, &c);
+    free(c.buf);
+    free(c.flags);
+    free(r.ratio);
     return rc;
 }
 
@@ -771,11 +781,10 @@ static int plot_pressure(struct dt_session *s, int argc, char **argv)
             number_arg(s, "pressure", "PHASE", argv[i], &phase_deg);
             have_phase = 1;
         } else {
-            static const char *const words[] = { "even", "odd", NULL };
             char hint[80];
             return dt_error(s, "plot pressure: unexpected '%s'%s; usage: plot pressure [PHASE] "
                             "[even|odd]", dt_printable(argv[i], shown, sizeof shown),
-                            did_you_mean(argv[i], words, hint, sizeof hint));
+                            did_you_mean(dt_suggest_among(argv[i], pressure_words), hint, sizeof hint));
         }
     }
     double k = s->p.k;
@@ -841,32 +850,33 @@ static int plot_pressure(struct dt_session *s, int argc, char **argv)
 
 /* ---- the command ---- */
 
-static const struct {
-    const char *name;
-    int (*draw)(struct dt_session *, int, char **);
-} figures[] = {
-    { "aero", plot_aero }, { "locus", plot_locus }, { "kf", plot_kf },
-    { "pressure", plot_pressure },
+const dt_figure dt_figures[] = {
+    { "aero", plot_aero, aero_words, no_words },
+    { "locus", plot_locus, locus_words, no_words },
+    { "kf", plot_kf, kf_words, kf_file_words },
+    { "pressure", plot_pressure, pressure_words, no_words },
+};
+
+const dt_names dt_figure_names = {
+    dt_figures, sizeof dt_figures / sizeof dt_figures[0], sizeof dt_figures[0],
+    offsetof(dt_figure, name), DT_MATCH_ANY_PREFIX
 };
 
 int cmd_plot(struct dt_session *s, int argc, char **argv)
 {
-    static const char usage[] = "usage: plot aero|locus|kf|pressure [ARGS] (help plot)";
+    char names[200], usage[300];
+    snprintf(usage, sizeof usage, "usage: plot %s [ARGS] (help plot)",
+             dt_names_join(&dt_figure_names, "|", names, sizeof names));
     if (argc < 2)
         return dt_error(s, "%s", usage);
-    size_t n = strlen(argv[1]);
-    int hit = -1, hits = 0;
-    for (int i = 0; i < (int)(sizeof figures / sizeof figures[0]); i++)
-        if (n > 0 && strncmp(figures[i].name, argv[1], n) == 0) {
-            hit = i;
-            hits++;
-        }
-    if (hits != 1) {
-        static const char *const words[] = { "aero", "locus", "kf", "pressure", NULL };
+    int hit = dt_match(&dt_figure_names, argv[1]);
+    if (hit < 0) {
         char shown[80], hint[80];
-        return dt_error(s, "plot: unknown figure '%s'%s; %s",
+        return dt_error(s, "plot: %s figure '%s'%s; %s",
+                        hit == DT_MATCH_AMBIGUOUS ? "ambiguous" : "unknown",
                         dt_printable(argv[1], shown, sizeof shown),
-                        did_you_mean(argv[1], words, hint, sizeof hint), usage);
+                        did_you_mean(dt_match_suggest(&dt_figure_names, argv[1]), hint,
+                                     sizeof hint), usage);
     }
     /* data FILE, anywhere after the figure: the figure's numbers as CSV
      * too (plot.h); the other words go to the figure. */
@@ -876,9 +886,9 @@ int cmd_plot(struct dt_session *s, int argc, char **argv)
         if (strcmp(argv[i], "data") == 0) {
             if (i + 1 >= argc || !argv[i + 1][0])
                 return dt_error(s, "plot %s: data needs a FILE (the CSV file to write)",
-                                figures[hit].name);
+                                dt_figures[hit].name);
             if (data)
-                return dt_error(s, "plot %s: data given twice", figures[hit].name);
+                return dt_error(s, "plot %s: data given twice", dt_figures[hit].name);
             data = argv[++i];
             continue;
         }
@@ -895,9 +905,9 @@ int cmd_plot(struct dt_session *s, int argc, char **argv)
     char err[1024] = "";
     dt_plot_status st = dt_plot_prepare(pl, &ps, err, sizeof err);
     if (st != DT_PLOT_OK)
-        return plot_result(s, figures[hit].name, st, err);
+        return plot_result(s, dt_figures[hit].name, st, err);
     s->plot_data = data;
-    int rc = figures[hit].draw(s, argc - 2, argv + 2);
+    int rc = dt_figures[hit].draw(s, argc - 2, argv + 2);
     s->plot_data = NULL;
     return rc;
 }

@@ -89,6 +89,7 @@ void dt_session_flutter_opts(const struct dt_session *s, dt_flutter_opts *o)
     o->klo = s->p.krange[0];
     o->khi = s->p.krange[1];
     o->resband = s->p.resband;
+    o->threads = s->p.threads;
 }
 
 void dt_session_solver_free(struct dt_session *s)
@@ -97,6 +98,11 @@ void dt_session_solver_free(struct dt_session *s)
     s->loads_cache = NULL;
     dt_aero_free(s->aero);
     s->aero = NULL;
+}
+
+double dt_phase_deg(int per, int r, int blades)
+{
+    return 360.0 * per * r / blades;
 }
 
 int dt_solver_error(struct dt_session *s, dt_status st, double k, double phase_deg, int per)
