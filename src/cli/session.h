@@ -30,6 +30,10 @@ struct dt_session {
     dt_aero *aero;        /* the cascade solver of aero_cascade (cli/solver.h) */
     dt_cascade aero_cascade;
     dt_aerocache *loads_cache;   /* loads of aero, reused across commands */
+    struct dt_session_workers *workers;   /* the flutter searches' worker solvers
+                                           * (threads > 1; cli/solver.c) */
+    struct dt_session_spare *spare;   /* the previous geometry's solver, cache and
+                                       * workers (cli/solver.c) */
     /* The header of the last CSV table written and the stream it went to
      * (table.c): the next table of other columns there starts after a
      * blank line. */

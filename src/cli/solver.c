@@ -3,9 +3,31 @@
 #include "cli/solver.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "cli/params.h"
 #include "cli/session.h"
+
+/* Worker w > 0 of the flutter searches: a solver of its own for the session's
+ * geometry, in front of the session's one loads cache (aerocache.h); worker 0
+ * is the session's solver.  Made on the first search with threads > 1, kept
+ * while the geometry stays. */
+struct dt_session_workers {
+    int n;                                 /* workers whose solver exists */
+    dt_aero *aero[DT_THREADS_MAX];         /* [0] is s->aero, not owned here */
+    dt_aerocache_worker w[DT_THREADS_MAX];
+    void *more[DT_THREADS_MAX];            /* &w[1], &w[2], ... */
+};
+
+static void workers_drop(struct dt_session_workers *ws)
+{
+    if (!ws)
+        return;
+    for (int i = 1; i < ws->n; i++)
+        dt_aero_free(ws->aero[i]);
+    ws->n = 0;
+}
 
 static int same_geometry(const dt_cascade *a, const dt_cascade *b)
 {
@@ -13,11 +35,57 @@ static int same_geometry(const dt_cascade *a, const dt_cascade *b)
            a->detuning == b->detuning;
 }
 
+/* The previous geometry's solver, cache and workers, kept beside the current
+ * ones: going back to it (the explorer's detuning 0 <-> 0.1, a command file
+ * alternating two rotors like examples/table1.dt) finds its loads cached. */
+struct dt_session_spare {
+    dt_aero *aero;
+    dt_cascade cascade;
+    dt_aerocache *cache;
+    struct dt_session_workers *workers;
+};
+
+static void spare_free(struct dt_session_spare *sp)
+{
+    if (!sp)
+        return;
+    workers_drop(sp->workers);
+    free(sp->workers);
+    dt_aerocache_free(sp->cache);
+    dt_aero_free(sp->aero);
+    memset(sp, 0, sizeof *sp);
+}
+
+/* Exchange the session's current geometry with the spare. */
+static void swap_spare(struct dt_session *s)
+{
+    struct dt_session_spare *sp = s->spare, t = *sp;
+    sp->aero = s->aero;
+    sp->cascade = s->aero_cascade;
+    sp->cache = s->loads_cache;
+    sp->workers = s->workers;
+    s->aero = t.aero;
+    s->aero_cascade = t.cascade;
+    s->loads_cache = t.cache;
+    s->workers = t.workers;
+}
+
 dt_aero *dt_session_solver(struct dt_session *s)
 {
     const dt_cascade *c = &s->p.cascade;
     if (s->aero && same_geometry(&s->aero_cascade, c))
         return s->aero;
+    if (!s->spare)
+        s->spare = calloc(1, sizeof *s->spare);   /* without it, no spare is kept */
+    if (s->spare && s->spare->aero && same_geometry(&s->spare->cascade, c)) {
+        swap_spare(s);
+        return s->aero;
+    }
+    if (s->spare && s->aero) {   /* the current geometry becomes the spare */
+        spare_free(s->spare);
+        swap_spare(s);
+    }
+    workers_drop(s->workers);
     dt_aero_free(s->aero);
     s->aero = NULL;
     char msg[300];
@@ -62,10 +130,40 @@ static dt_section section_of(const dt_params *p, int set)
     return sec;
 }
 
+/* Give p the session's workers: `threads` solvers of the current geometry
+ * sharing the cache.  A worker that cannot be made (memory) is left out: the
+ * search then runs on fewer threads, with the same answer. */
+static int use_workers(struct dt_session *s, dt_flutter_problem *p)
+{
+    int want = s->p.threads;
+    if (want <= 1)
+        return 0;
+    if (!s->workers && !(s->workers = calloc(1, sizeof *s->workers)))
+        return dt_error(s, "out of memory");
+    struct dt_session_workers *ws = s->workers;
+    if (ws->n == 0) {
+        ws->aero[0] = s->aero;
+        ws->n = 1;
+    }
+    while (ws->n < want && dt_aero_new(&s->aero_cascade, NULL, &ws->aero[ws->n]) == DT_OK)
+        ws->n++;
+    int n = ws->n < want ? ws->n : want;
+    for (int i = 0; i < n; i++) {
+        ws->w[i] = (dt_aerocache_worker){ s->loads_cache, ws->aero[i] };
+        if (i > 0)
+            ws->more[i - 1] = &ws->w[i];
+    }
+    p->loads = dt_aerocache_worker_loads;
+    p->loads_ctx = &ws->w[0];
+    p->loads_ctx_more = ws->more;
+    p->nmore = n - 1;
+    return 0;
+}
+
 int dt_session_flutter_problem(struct dt_session *s, int sdof, dt_flutter_problem *p)
 {
     memset(p, 0, sizeof *p);
-    if (dt_session_provider(s, &p->loads, &p->loads_ctx))
+    if (dt_session_provider(s, &p->loads, &p->loads_ctx) || use_workers(s, p))
         return 1;
     p->cascade = s->p.cascade;
     p->ea = s->p.ea;
@@ -94,6 +192,12 @@ void dt_session_flutter_opts(const struct dt_session *s, dt_flutter_opts *o)
 
 void dt_session_solver_free(struct dt_session *s)
 {
+    spare_free(s->spare);
+    free(s->spare);
+    s->spare = NULL;
+    workers_drop(s->workers);
+    free(s->workers);
+    s->workers = NULL;
     dt_aerocache_free(s->loads_cache);
     s->loads_cache = NULL;
     dt_aero_free(s->aero);

@@ -1,0 +1,33 @@
+# threads_cli.sh — `set threads N` changes how long the flutter commands take,
+# never what they print: examples/table1.dt (four compare runs: 44 searches
+# through sweeps, tuned and detuned), a sweep, flutter over the phases of
+# a detuned rotor and a root locus, each with threads 1 and with threads 3
+# (more workers than CI's two cores, so the items interleave), the outputs
+# compared byte for byte.
+. "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+plan 5    # fixed: a test that drops out fails the plan
+cd "$SCRATCH" || exit 1
+cp "$DETUNE_DATADIR/examples/table1.dt" "$DETUNE_DATADIR/examples/seed_table1.csv" . || exit 1
+
+# same NAME COMMANDS...: run COMMANDS with threads 1 and 3; the outputs agree
+same() {
+    local name=$1 one three
+    shift
+    run -e "set threads 1; $*"
+    one=$OUT rc1=$RC
+    run -e "set threads 3; $*"
+    three=$OUT
+    [ "$rc1" = 0 ] && [ "$RC" = 0 ] && [ -n "$one" ] && [ "$one" = "$three" ]
+    ok $? "$name: the same output with 3 threads as with 1" "$(result)
+--- with 1 thread:
+$one"
+}
+
+same "Table I (examples/table1.dt)" "load table1.dt"
+same "sweep, tuned" "set format csv; sweep ratio 0.3 1.5 0.3"
+same "flutter, detuned rotor" "set detuning 0.1 xalpha 0; flutter"
+same "flutter over a krange, tuned" "set krange 0.8 1.3; flutter"
+run -e "set threads 3; set terminal dumb; plot locus 0.6 1.6 0.1 data locus3.csv" &&
+    run -e "set threads 1; set terminal dumb; plot locus 0.6 1.6 0.1 data locus1.csv"
+[ -s locus1.csv ] && cmp -s locus1.csv locus3.csv
+ok $? "the root locus's numbers are the same with 3 threads" "$(result)"
