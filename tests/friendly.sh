@@ -4,6 +4,7 @@
 # CSV; several CSV tables in one output, each with its header.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 cd "$SCRATCH" || exit 1
+plan 39
 
 # ---- did you mean
 while IFS='|' read -r cmd want; do
@@ -61,6 +62,7 @@ expect 0 "a file of that name in the current folder comes first" '^k +1 ' '^$'
 run nosuch.dt
 expect 1 "a name that is nowhere fails" '^$' "cannot open 'nosuch\.dt'"
 cd "$SCRATCH" || exit 1
+plan 39
 
 # ---- show with set format csv
 run -e 'set format csv; show'
@@ -91,15 +93,28 @@ expect 0 "four tables in one CSV output" '^phase_deg,k_res$' '^$'
 heads=$(grep -c -E '^[a-z_]+(,[a-z_]+)+$' <<<"$OUT")
 [ "$heads" -eq 4 ]
 ok $? "... each with its header line ($heads)" "$OUT"
-# a blank line before each table of other columns than the one before it
-awk '
-     /^[a-z_]+(,[a-z_]+)+$/ { n++; if (n > 1 && $0 != last && !blank) bad = 1; if (n > 1 && $0 == last && blank) bad = 1; last = $0 }
+# every table after the first starts with one blank line, then its header,
+# also when it has the columns of the one before (resonance; resonance at)
+awk '/^[a-z_]+(,[a-z_]+)+$/ { n++; if (n > 1 && !blank) bad = 1 }
+     $0 == "" && blank { bad = 1 }
      { blank = ($0 == "") }
      END { exit bad }' <<<"$OUT"
-ok $? "... a blank line before each table of other columns, none between two of one kind" "$OUT"
+ok $? "... a blank line before each table but the first, of whatever columns" "$OUT"
 pieces=$(awk -v RS= 'END { print NR }' <<<"$OUT")
 [ "$pieces" -eq 4 ]
-ok $? "... so a split at blank lines gives one kind of table per piece ($pieces)" "$OUT"
+ok $? "... so a split at blank lines gives the four tables ($pieces)" "$OUT"
+# two tables of one kind in a row, as a script reading modes at two k or
+# the coefficients at two phase lists writes them: split at blank lines,
+# each piece is one whole table (its header and its own rows)
+run -e 'set format csv; cascade B; aero 0 30; aero 60; set k 1.1; modes; set k 1.2; modes'
+expect 0 "two aero and two modes tables in a row" '^phase_deg,omega_re' '^$'
+awk -v RS= -F'\n' '{ print NF ":" $1 }' <<<"$OUT" >pieces.txt
+printf '%s\n' "3:beta_deg,lhh_re,lhh_im,lha_re,lha_im,lah_re,lah_im,laa_re,laa_im" \
+    "2:beta_deg,lhh_re,lhh_im,lha_re,lha_im,lah_re,lah_im,laa_re,laa_im" \
+    "25:phase_deg,omega_re,omega_im,damping,type" \
+    "25:phase_deg,omega_re,omega_im,damping,type" | diff - pieces.txt >diff.txt
+ok $? "... four pieces at blank lines: header + 2 and + 1 phases, header + 24 modes twice" \
+    "$(cat diff.txt)" "$OUT"
 grep -q '^$' <<<"$(head -n 1 <<<"$OUT")"
 ok $((! $?)) "the first table starts at the first line" "$OUT"
 

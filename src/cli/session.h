@@ -30,11 +30,9 @@ struct dt_session {
     dt_aero *aero;        /* the cascade solver of aero_cascade (cli/solver.h) */
     dt_cascade aero_cascade;
     dt_aerocache *loads_cache;   /* loads of aero, reused across commands */
-    /* The header of the last CSV table written and the stream it went to
-     * (table.c): the next table of other columns there starts after a
-     * blank line. */
+    /* The stream the last CSV table went to (table.c): the next table
+     * there starts after a blank line. */
     FILE *csv_stream;
-    char csv_header[512];
     /* ---- plotting (cmd_plot.c) ---- */
     /* The session's plotter and its gnuplot, made by the first plot command
      * (gnuplot's messages go to err, the dumb terminal's text to out);

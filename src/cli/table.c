@@ -33,18 +33,12 @@ void dt_table_begin(dt_table *t, struct dt_session *s, int ncols, const char *co
     t->ncols = ncols < DT_TABLE_MAXCOLS ? ncols : DT_TABLE_MAXCOLS;
     t->csv = s->p.format == DT_FORMAT_CSV;
     if (t->csv) {
-        /* Several tables in one CSV stream: each starts with its header,
-         * and one of other columns than the table before it also after a
-         * blank line (help set). */
-        char header[sizeof s->csv_header];
-        size_t o = 0;
-        header[0] = '\0';
-        for (int i = 0; i < t->ncols && o < sizeof header; i++)
-            o += (size_t)snprintf(header + o, sizeof header - o, "%s%s", i ? "," : "", names[i]);
-        if (s->csv_stream == s->out && strcmp(header, s->csv_header) != 0)
+        /* Several tables in one CSV stream: every one after the first
+         * starts with a blank line, then its header, whatever its columns,
+         * so a reader splits the stream at blank lines (help set). */
+        if (s->csv_stream == s->out)
             fputc('\n', s->out);
         s->csv_stream = s->out;
-        snprintf(s->csv_header, sizeof s->csv_header, "%s", header);
     }
     for (int i = 0; i < t->ncols; i++) {
         int w = (int)strlen(names[i]);
