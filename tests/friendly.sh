@@ -4,7 +4,7 @@
 # CSV; several CSV tables in one output, each with its header.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 cd "$SCRATCH" || exit 1
-plan 39
+plan 39    # fixed: a test that drops out fails the plan
 
 # ---- did you mean
 while IFS='|' read -r cmd want; do
@@ -62,7 +62,6 @@ expect 0 "a file of that name in the current folder comes first" '^k +1 ' '^$'
 run nosuch.dt
 expect 1 "a name that is nowhere fails" '^$' "cannot open 'nosuch\.dt'"
 cd "$SCRATCH" || exit 1
-plan 39
 
 # ---- show with set format csv
 run -e 'set format csv; show'
