@@ -288,3 +288,220 @@ dt_status dt_modes_detuned(const dt_structure *s, const dt_influence *aero, int 
     *nmodes = r == DT_OK ? n : 0;
     return r;
 }
+
+/* ---------------------------------------------------- names by continuity */
+
+/* The eigenvalues (and, when vec is not NULL, the eigenvectors as columns
+ * vec[i + j n]) of the row-major n x n matrix M. */
+static dt_status eigen(int n, double complex M[MAXN][MAXN], double complex *w,
+                       double complex *vec)
+{
+    lapack_complex_double a[MAXN * MAXN], vr[MAXN * MAXN], vl[1], work[64 * MAXN];
+    double rwork[2 * MAXN];
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            a[i + j * n] = M[i][j];
+    lapack_int info = LAPACKE_zgeev_work(LAPACK_COL_MAJOR, 'N', vec ? 'V' : 'N', n, a, n, w,
+                                         vl, 1, vr, n, work, 64 * MAXN, rwork);
+    if (info != 0)
+        return DT_ELAPACK;
+    if (vec)
+        memcpy(vec, vr, sizeof(double complex) * (size_t)(n * n));
+    return DT_OK;
+}
+
+/* perm[j]: the eigenvalue of mu[] nearest pred[j] in the assignment of least
+ * total distance (n <= 4: at most 24 permutations).  Returns 1 when the
+ * assignment is clear: each pred[j] lies much nearer its own mu than any
+ * other, so a step that small cannot have swapped two modes. */
+static int assign(int n, const double complex *pred, const double complex *mu, int *perm)
+{
+    int q[MAXN], best[MAXN];
+    double cost_best = INFINITY;
+    for (int c = 0; c < 256; c++) {
+        int used = 0, ok = 1;
+        for (int j = 0, x = c; j < MAXN; j++, x /= MAXN) {
+            q[j] = x % MAXN;
+            if (j < n && (q[j] >= n || (used & (1 << q[j])))) ok = 0;
+            if (j >= n && q[j] != 0) ok = 0;
+            if (!ok) break;
+            used |= 1 << q[j];
+        }
+        if (!ok)
+            continue;
+        double cost = 0;
+        for (int j = 0; j < n; j++)
+            cost += cabs(pred[j] - mu[q[j]]);
+        if (cost < cost_best) {
+            cost_best = cost;
+            memcpy(best, q, sizeof best);
+        }
+    }
+    memcpy(perm, best, sizeof(int) * (size_t)n);
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < n; i++)
+            if (i != perm[j] && !(cabs(pred[j] - mu[perm[j]]) < 0.25 * cabs(pred[j] - mu[i])))
+                return 0;
+    return 1;
+}
+
+/* The inverse of the n x n matrix V by Gauss-Jordan with partial pivoting
+ * (n <= 4).  Returns DT_ESINGULAR when a pivot vanishes against V's size. */
+static dt_status invert(int n, double complex V[MAXN][MAXN], double complex R[MAXN][MAXN])
+{
+    double complex a[MAXN][2 * MAXN];
+    double big = 0;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            a[i][j] = V[i][j];
+            a[i][n + j] = i == j;
+            big = fmax(big, cabs(V[i][j]));
+        }
+    for (int c = 0; c < n; c++) {
+        int p = c;
+        for (int i = c + 1; i < n; i++)
+            if (cabs(a[i][c]) > cabs(a[p][c]))
+                p = i;
+        if (!(cabs(a[p][c]) > 1e-12 * big))
+            return DT_ESINGULAR;
+        for (int j = 0; j < 2 * n; j++) {
+            double complex t = a[c][j];
+            a[c][j] = a[p][j];
+            a[p][j] = t;
+        }
+        double complex d = a[c][c];
+        for (int j = 0; j < 2 * n; j++)
+            a[c][j] /= d;
+        for (int i = 0; i < n; i++)
+            if (i != c) {
+                double complex f = a[i][c];
+                for (int j = 0; j < 2 * n; j++)
+                    a[i][j] -= f * a[c][j];
+            }
+    }
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            R[i][j] = a[i][n + j];
+    return DT_OK;
+}
+
+void dt_modes_follow(const dt_mode *prev, const dt_mode *cur, int n, int *perm)
+{
+    double complex a[MAXN], b[MAXN];
+    n = n < MAXN ? n : MAXN;
+    for (int j = 0; j < n; j++) {
+        a[j] = prev[j].omega;
+        b[j] = cur[j].omega;
+    }
+    assign(n, a, b, perm);
+}
+
+dt_status dt_modes_origin(const dt_structure *st, int sdof, const dt_mode *modes, int n,
+                          int *origin, int *coincide)
+{
+    if (coincide)
+        *coincide = 0;
+    if (sdof) {
+        /* only pitch coordinates: every mode is torsion */
+        if (n != 1 && n != 2)
+            return DT_EINVAL;
+        for (int j = 0; j < n; j++)
+            origin[j] = DT_TORSION;
+        return DT_OK;
+    }
+    if (n != 2 && n != 4)
+        return DT_EINVAL;
+    if (dt_structure_check(st, NULL, 0) != DT_OK)
+        return DT_EINVAL;
+    /* the coordinates in the order of dt_modes_tuned / dt_modes_detuned */
+    coord cs[MAXN];
+    for (int i = 0; i < n; i++)
+        cs[i] = n == 2 ? (coord){ 0, i } : (coord){ i % 2, i / 2 };
+    /* The coupled matrix K^-1 A rebuilt from the modes (M V = V Lambda),
+     * and its uncoupled part M0 = K^-1 diag(inertia): no aerodynamics, no
+     * x_alpha, whose eigenvectors are the coordinates themselves. */
+    double complex V[MAXN][MAXN], Vi[MAXN][MAXN], M[MAXN][MAXN], M0[MAXN];
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            V[i][j] = modes[j].vec[i];
+    dt_status r = invert(n, V, Vi);
+    if (r != DT_OK)
+        return r;
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++) {
+            double complex s = 0;
+            for (int l = 0; l < n; l++)
+                s += V[i][l] * modes[l].Omega * Vi[l][j];
+            M[i][j] = s;
+        }
+        const dt_section *s = &st->set[cs[i].set];
+        M0[i] = inertia(s, cs[i].dof, cs[i].dof) / stiffness(s, cs[i].dof);
+    }
+    /* a plunge and a pitch coordinate with one uncoupled frequency (to a
+     * millionth, where the continuation's choice is no longer the
+     * structure's but that of the coupling's first order) */
+    for (int i = 0; coincide && i < n; i++)
+        for (int l = 0; l < n; l++)
+            if (cs[i].dof == 0 && cs[l].dof == 1 && cabs(M0[i] - M0[l]) <= 1e-6 * cabs(M0[i]))
+                *coincide = 1;
+    /* Follow each eigenvalue of M(t) = M0 + t (M - M0) from t = 1 down to
+     * t_end, with a linear predictor and steps halved until the continuation
+     * is unambiguous.  t_end is not 0: there, coinciding uncoupled
+     * frequencies would leave the eigenvectors undetermined, while just
+     * above 0 they are the limits the coupling selects. */
+    const double t_end = 1e-7;
+    double complex lam[MAXN], slope[MAXN] = { 0 }, mu[MAXN], pred[MAXN], Mt[MAXN][MAXN];
+    int perm[MAXN];
+    for (int j = 0; j < n; j++)
+        lam[j] = modes[j].Omega;
+    double t = 1, h = 0.125;
+    for (int iter = 0; t > t_end && iter < 4000; iter++) {
+        double tn = fmax(t - h, t_end);
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++)
+                Mt[i][j] = (i == j ? M0[i] : 0) + tn * (M[i][j] - (i == j ? M0[i] : 0));
+        if ((r = eigen(n, Mt, mu, NULL)) != DT_OK)
+            return r;
+        for (int j = 0; j < n; j++)
+            pred[j] = lam[j] + slope[j] * (tn - t);
+        if (!assign(n, pred, mu, perm) && h > 1e-9) {
+            h /= 2;
+            continue;
+        }
+        for (int j = 0; j < n; j++) {
+            slope[j] = (mu[perm[j]] - lam[j]) / (tn - t);
+            lam[j] = mu[perm[j]];
+        }
+        t = tn;
+        h = fmin(2 * h, 0.125);
+    }
+    /* The eigenvectors at t_end, matched to the followed eigenvalues; the
+     * modes with the largest share of torsion energy (as many as there are
+     * pitch coordinates) are the torsion branches. */
+    double complex vec[MAXN * MAXN];
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            Mt[i][j] = (i == j ? M0[i] : 0) + t * (M[i][j] - (i == j ? M0[i] : 0));
+    if ((r = eigen(n, Mt, mu, vec)) != DT_OK)
+        return r;
+    assign(n, lam, mu, perm);
+    double frac[MAXN];
+    for (int j = 0; j < n; j++) {
+        double eb = 0, ea = 0;
+        for (int i = 0; i < n; i++) {
+            double c = cabs(vec[i + perm[j] * n]);
+            double e = inertia(&st->set[cs[i].set], cs[i].dof, cs[i].dof) * c * c;
+            if (cs[i].dof == 0) eb += e; else ea += e;
+        }
+        frac[j] = ea / (ea + eb);
+        origin[j] = DT_BENDING;
+    }
+    for (int k = 0; k < n / 2; k++) {
+        int best = -1;
+        for (int j = 0; j < n; j++)
+            if (origin[j] == DT_BENDING && (best < 0 || frac[j] > frac[best]))
+                best = j;
+        origin[best] = DT_TORSION;
+    }
+    return DT_OK;
+}
