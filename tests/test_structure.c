@@ -396,9 +396,103 @@ static void test_refusals(void)
            "non-finite coefficients refused");
 }
 
+/* Names by continuity (dt_modes_origin): the mode that the plunge
+ * oscillation becomes as the coupling is switched on is bending on both
+ * sides of omega_h/omega_a = 1, where the energy rule may already call it
+ * torsion. */
+static void test_origin(void)
+{
+    /* in vacuo, strong inertial coupling: the lower mode starts as the
+     * plunge oscillation below ratio 1 and as the pitch one above it */
+    const double ratios[4] = { 0.9, 0.99, 1.01, 1.1 };
+    int right = 0;
+    for (int i = 0; i < 4; i++) {
+        dt_section s = section(100, 0.5, 0.4, 0, 0, ratios[i], 1.0);
+        dt_structure st = dt_structure_uniform(&s);
+        dt_mode m[2];
+        int n, o[2];
+        dt_modes_tuned(&s, NULL, 0, m, &n);
+        if (dt_modes_origin(&st, 0, m, n, o) == DT_OK &&
+            o[0] == (ratios[i] < 1 ? DT_BENDING : DT_TORSION) && o[1] != o[0])
+            right++;
+    }
+    ok(right == 4, "in vacuo, x_a 0.4: the lower mode is bending below ratio 1, torsion above "
+       "(%d of 4 ratios)", right);
+
+    /* plate loads, mu 200, k from 0.3 to 2: a mode named bending at one k
+     * goes on to the mode named bending at the next (followed by nearness),
+     * though at k 0.3 the energy rule calls both modes bending */
+    int follows = 1, both_bending = 0;
+    for (int i = 0; i < 2; i++) {
+        dt_section s = section(200, 0.5774, 0.1, 0.0025, 0.0025, i ? 1.1 : 0.9, 1.0);
+        dt_structure st = dt_structure_uniform(&s);
+        dt_mode prev[2];
+        int oprev[2];
+        for (int j = 0; j <= 34; j++) {
+            dt_tuned_coefs a;
+            plate_coefs(1.281, 0.3 + 0.05 * j, 0.5, &a);
+            dt_mode m[2];
+            int n, o[2], perm[2];
+            dt_modes_tuned(&s, &a, 0, m, &n);
+            if (dt_modes_origin(&st, 0, m, n, o) != DT_OK || o[0] == o[1])
+                follows = 0;
+            if (j > 0) {
+                dt_modes_follow(prev, m, 2, perm);
+                if (o[perm[0]] != oprev[0] || o[perm[1]] != oprev[1])
+                    follows = 0;
+            }
+            both_bending |= j == 0 && i == 0 && m[0].type == DT_BENDING &&
+                            m[1].type == DT_BENDING;
+            memcpy(prev, m, sizeof m);
+            memcpy(oprev, o, sizeof o);
+        }
+    }
+    ok(follows, "plate loads, mu 200, k 0.3 ... 2, ratio 0.9 and 1.1: each name follows its branch");
+    ok(both_bending, "... where at k 0.3, ratio 0.9 the energy rule calls both modes bending");
+
+    /* alternate-blade problem of identical plates: two bending (the tuned
+     * bending eigenvalue) and two torsion */
+    dt_section s = section(20, 0.5774, 0.1, 0.0025, 0.0025, 0.9, 1.0);
+    dt_structure st = dt_structure_uniform(&s);
+    dt_tuned_coefs a;
+    plate_coefs(1.281, 1.0, 0.4, &a);
+    dt_mode m2[2], m4[4];
+    int n2, n4, o2[2], o4[4];
+    dt_modes_tuned(&s, &a, 0, m2, &n2);
+    dt_modes_origin(&st, 0, m2, n2, o2);
+    dt_plate_ctx plate = { 1.281 };
+    dt_blade_loads L;
+    dt_provider_plate(&plate, 1.0, 0.3, 2, &L);
+    dt_influence inf;
+    dt_loads_influence(&L, 0.4, &inf);
+    dt_modes_detuned(&st, &inf, 0, m4, &n4);
+    int ib = o2[0] == DT_BENDING ? 0 : 1, nb = 0, same = 1;
+    dt_status r4 = dt_modes_origin(&st, 0, m4, n4, o4);
+    for (int j = 0; j < 4; j++)
+        if (o4[j] == DT_BENDING) {
+            nb++;
+            same &= cabs(m4[j].omega - m2[ib].omega) < 1e-10;
+        }
+    ok(r4 == DT_OK && nb == 2 && same,
+       "4x4 of identical plates: two bending modes, at the tuned bending eigenvalue");
+
+    /* coinciding natural frequencies: still one of each name */
+    s = section(100, 0.5, 0.4, 0.01, 0.01, 1.0, 1.0);
+    st = dt_structure_uniform(&s);
+    dt_modes_tuned(&s, NULL, 0, m2, &n2);
+    dt_status r1 = dt_modes_origin(&st, 0, m2, n2, o2);
+    ok(r1 == DT_OK && o2[0] != o2[1],
+       "omega_h = omega_a, zeta_h = zeta_a: one bending, one torsion");
+    /* SDOF: only torsion; a count that fits no problem is refused */
+    int os[2] = { -1, -1 };
+    ok(dt_modes_origin(&st, 1, m2, 1, os) == DT_OK && os[0] == DT_TORSION &&
+           dt_modes_origin(&st, 0, m2, 3, os) == DT_EINVAL,
+       "SDOF modes are torsion; 3 coupled modes refused");
+}
+
 int main(void)
 {
-    tap_plan(42);    /* every test below, fixed: one that drops out fails the plan */
+    tap_plan(48);    /* every test below, fixed: one that drops out fails the plan */
     gsl_set_error_handler_off();   /* the core returns statuses, never aborts */
     test_uncoupled();
     test_coupled_closed_form();
@@ -406,6 +500,7 @@ int main(void)
     test_detuned_identity();
     test_sdof_limit();
     test_types();
+    test_origin();
     test_refusals();
     return done_testing();
 }

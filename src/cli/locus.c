@@ -8,50 +8,29 @@
 
 enum { RES_MAX = 32 };
 
-/* The branch of each of the nm modes cur[] of one phase at one k: name
- * (origin[], DT_BENDING or DT_TORSION) first, so branch = name * (nm / 2) +
- * the mode's place among those of its name; a branch is followed from the
- * modes before[] at the k before (NULL at the first k), whose branches were
- * prev[], by nearness (dt_modes_follow) -- among the modes of one name, or,
- * where the names are not the structure's (coincide), among all of them,
- * the names coming along (origin[] is updated). */
-static void name_branches(const dt_mode *before, const dt_mode *cur, int nm, int coincide,
-                          const int *prev, int *origin, int *branch)
+/* The branch of each of the nm modes cur[] of one phase at one k.  At the
+ * first k (before == NULL) a branch is named after the natural mode it
+ * continues (origin[], dt_modes_origin), branch = name * (nm / 2) + its place
+ * in Re omega among the modes of its name; at every later k each branch goes
+ * on to the mode nearest it (dt_modes_follow) from the modes before[], whose
+ * branches were prev[], and takes its name along (origin[] is updated):
+ * the name of a branch is decided once, so it cannot change along it. */
+static void name_branches(const dt_mode *before, const dt_mode *cur, int nm, const int *prev,
+                          int *origin, int *branch)
 {
     int per = nm / 2 ? nm / 2 : 1;   /* branches of one name */
-    int perm[4];
-    if (before)
+    if (before) {
+        int perm[4];
         dt_modes_follow(before, cur, nm, perm);
-    if (before && coincide) {
         for (int j = 0; j < nm; j++) {
             branch[perm[j]] = prev[j];
             origin[perm[j]] = prev[j] / per;
         }
         return;
     }
-    int used = 0, rank[2] = { 0, 0 };
-    for (int j = 0; j < nm; j++)
-        branch[j] = -1;
-    /* a mode that continues one of the k before, of its own name, stays on
-     * that branch */
-    for (int j = 0; before && j < nm; j++) {
-        int c = perm[j];
-        if (prev[j] / per == origin[c] && !(used & (1 << prev[j]))) {
-            branch[c] = prev[j];
-            used |= 1 << prev[j];
-        }
-    }
-    /* the others take the free branches of their name in order of Re omega */
-    for (int c = 0; c < nm; c++) {
-        if (branch[c] >= 0)
-            continue;
-        int b = origin[c] * per + rank[origin[c]];
-        while (used & (1 << b))
-            b++;
-        rank[origin[c]] = b - origin[c] * per + 1;
-        branch[c] = b;
-        used |= 1 << b;
-    }
+    int rank[2] = { 0, 0 };
+    for (int c = 0; c < nm; c++)
+        branch[c] = origin[c] * per + rank[origin[c]]++;
 }
 
 dt_status dt_locus_points(const dt_flutter_problem *p, int nk, double *k, int only,
@@ -110,15 +89,12 @@ dt_status dt_locus_points(const dt_flutter_problem *p, int nk, double *k, int on
             int brk = 0;
             for (int j = 0; i > 0 && j < nres; j++)
                 brk |= res[j] > k[i - 1] && res[j] <= k[i];
-            /* A branch is named by the uncoupled mode it continues
-             * (dt_modes_origin), not by each point's energy rule, which can
-             * flip along a branch where bending and torsion frequencies come
-             * close.  Where they coincide (omega_h = omega_alpha) that name
-             * is decided afresh at every k, so the branch keeps the names
-             * of the k before, followed by nearness. */
+            /* Branches are named by the natural mode they continue, not
+             * by each point's energy rule, which can flip along a branch
+             * where bending and torsion frequencies come close. */
             const dt_mode *md = &modes[((size_t)i * np + r) * nm];
-            int origin[4], coincide;
-            st = dt_modes_origin(&structure, p->sdof, md, nm, origin, &coincide);
+            int origin[4];
+            st = i ? DT_OK : dt_modes_origin(&structure, p->sdof, md, nm, origin);
             if (st != DT_OK) {
                 *at = i;
                 free(modes);
@@ -126,8 +102,7 @@ dt_status dt_locus_points(const dt_flutter_problem *p, int nk, double *k, int on
                 return st;
             }
             int branch[4];
-            name_branches(i ? md - (size_t)np * nm : NULL, md, nm, coincide, prev, origin,
-                          branch);
+            name_branches(i ? md - (size_t)np * nm : NULL, md, nm, prev, origin, branch);
             for (int j = 0; j < nm; j++) {
                 prev[j] = branch[j];
                 if (only >= 0 && origin[j] != only)

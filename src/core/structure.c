@@ -397,10 +397,8 @@ void dt_modes_follow(const dt_mode *prev, const dt_mode *cur, int n, int *perm)
 }
 
 dt_status dt_modes_origin(const dt_structure *st, int sdof, const dt_mode *modes, int n,
-                          int *origin, int *coincide)
+                          int *origin)
 {
-    if (coincide)
-        *coincide = 0;
     if (sdof) {
         /* only pitch coordinates: every mode is torsion */
         if (n != 1 && n != 2)
@@ -437,13 +435,6 @@ dt_status dt_modes_origin(const dt_structure *st, int sdof, const dt_mode *modes
         const dt_section *s = &st->set[cs[i].set];
         M0[i] = inertia(s, cs[i].dof, cs[i].dof) / stiffness(s, cs[i].dof);
     }
-    /* a plunge and a pitch coordinate with one uncoupled frequency (to a
-     * millionth, where the continuation's choice is no longer the
-     * structure's but that of the coupling's first order) */
-    for (int i = 0; coincide && i < n; i++)
-        for (int l = 0; l < n; l++)
-            if (cs[i].dof == 0 && cs[l].dof == 1 && cabs(M0[i] - M0[l]) <= 1e-6 * cabs(M0[i]))
-                *coincide = 1;
     /* Follow each eigenvalue of M(t) = M0 + t (M - M0) from t = 1 down to
      * t_end, with a linear predictor and steps halved until the continuation
      * is unambiguous.  t_end is not 0: there, coinciding uncoupled

@@ -89,24 +89,25 @@ dt_status dt_modes_detuned(const dt_structure *s, const dt_influence *aero, int 
  * DT_TORSION) is the type of the uncoupled natural mode that mode j becomes
  * as the coupling -- the aerodynamic forces and the inertial coupling
  * x_alpha -- is scaled from its full value down to zero, following each
- * eigenvalue along the way.  Unlike the energy rule of dt_mode.type, which
- * is decided point by point and can flip where bending and torsion
- * frequencies come close (omega_h/omega_alpha near 1, or aerodynamic
- * stiffness moving one past the other), this name is that of the branch:
- * the mode that starts from the plunge oscillation at omega_h is bending on
- * either side of omega_h/omega_alpha = 1.  Where the uncoupled frequencies
- * coincide (omega_h = omega_alpha with zeta_h = zeta_alpha) the name is the
- * energy rule's at vanishing coupling, and every phase still has as many
- * bending modes as plunge coordinates; *coincide (when not NULL) is then 1,
- * else 0, so that a caller following a branch (a root locus) can keep the
- * names it had instead (dt_modes_follow).
+ * eigenvalue along the way.  Unlike the energy rule of dt_mode.type, decided
+ * point by point, which can call both modes of a phase alike where bending
+ * and torsion frequencies come close (omega_h/omega_alpha near 1, or the air
+ * forces moving one past the other), this names the mode that starts from
+ * the plunge oscillation at omega_h bending on either side of
+ * omega_h/omega_alpha = 1, and every phase has as many bending modes as
+ * plunge coordinates.  Where the uncoupled frequencies coincide (omega_h =
+ * omega_alpha with zeta_h = zeta_alpha) the name is the energy rule's at
+ * vanishing coupling.  With strong coupling (a small mass ratio) the path
+ * from full to no coupling can pass an exceptional point at some k, where
+ * the name of a branch would change: a caller following a branch over k
+ * names it once and follows it (dt_modes_follow).
  * modes[0..n-1] must be the complete set one call of dt_modes_tuned (with
  * st = dt_structure_uniform of its section) or dt_modes_detuned returned for
  * the same structure and sdof.  Returns DT_OK, DT_EINVAL (n does not fit
- * sdof) or DT_ESINGULAR (the eigenvectors are not independent: a defective
- * problem, where two modes are one), DT_ELAPACK. */
+ * sdof), DT_ESINGULAR (the eigenvectors are not independent: a defective
+ * problem, where two modes are one) or DT_ELAPACK. */
 dt_status dt_modes_origin(const dt_structure *st, int sdof, const dt_mode *modes, int n,
-                          int *origin, int *coincide);
+                          int *origin);
 
 /* perm[j]: the mode of cur[] that continues mode j of prev[] (the same phase
  * at a neighbouring k or ratio): the assignment of the n modes with the least
