@@ -16,8 +16,8 @@ run -e "$R; set terminal dumb; plot locus 0.8 1.6 0.04 data l.csv"
 expect 0 "fig 10's locus as text, with its CSV" 'k increasing' '^$'
 grep -q 'Im ω = 0 at k' <<<"$OUT"
 ok $? "... the legend names the arrows and the Im = 0 marks" "$OUT"
-grep -Eq '[0-9]+,[0-9]+(,[0-9]+)*(,\.\.\.)?°' <<<"$OUT"
-ok $? "... a cluster's phases share one label (\"30,60°\")" "$OUT"
+grep -Eq '(^|[^0-9,])(0|[1-9][0-9]*)°' <<<"$OUT"
+ok $? "... with the phases as labels (\"30°\")" "$OUT"
 branches=$(awk '/^series,segment,re,im,k,phase_deg,torsion$/ { on = 1; next } /^$/ { on = 0 } on' l.csv)
 crossings=$(awk '/^series,segment,re,im,k$/ { on = 1; next } /^$/ { on = 0 } on' l.csv)
 [ -n "$branches" ]
@@ -62,6 +62,43 @@ if [ -x "$PROBE" ]; then
     [ "$size" = "800 700" ] && [ "$(stat -c %s f10.png)" -gt 20000 ]
     ok $? "f10.png is a valid 800 x 700 PNG with content" "$size $(stat -c %s f10.png)"
 fi
+
+# ---- labels that stay readable in a cluster (fig 10's torsion stack), as
+# text at 80 and 120 columns: every label whole, none touching another.
+# What a label says is checked against the figure's own numbers: each k
+# shown is the k of a crossing (as %.3g), every crossing's k is shown, each
+# phase shown is a rotor phase, and every phase is shown (on one or both of
+# its branches).  An overprinted label would leave a k or phase that is none
+# of these, or two labels run together.
+for cols in 80 120; do
+    COLUMNS=$cols run -e "$R; set terminal dumb; plot locus 0.8 1.6 0.04 data c$cols.csv"
+    expect 0 "fig 10's locus at $cols columns" 'Root locus' '^$'
+    fig=$OUT
+    # characters, not bytes: the UTF-8 continuation bytes (of ω, α, °) dropped
+    width=$(LC_ALL=C sed 's/[\x80-\xbf]//g' <<<"$fig" | awk '{ if (length > w) w = length } END { print w }')
+    [ "$width" -le $((cols - 1)) ] && [ "$width" -ge $((cols - 4)) ]
+    ok $? "... as wide as the terminal less one column ($width)" "$fig"
+    want_k=$(awk '/^series,segment,re,im,k$/ { on = 1; next } /^$/ { on = 0 } on' c$cols.csv |
+             awk -F, '{ printf "%.3g\n", $5 }' | sort -u)
+    got_k=$(grep -oE 'k=[0-9.]+(,[0-9.]+)*' <<<"$fig" | sed 's/^k=//' | tr , '\n' | sort -u)
+    [ -n "$want_k" ] && [ "$want_k" = "$got_k" ]
+    ok $? "... every crossing's k is shown, and only those ($(wc -w <<<"$want_k") values)" \
+        "want: $(echo $want_k)" "got: $(echo $got_k)" "$fig"
+    got_ph=$(grep -oE '(^|[^0-9.,=])[0-9]+(,[0-9]+)*(,…)?°' <<<"$fig" | grep -oE '[0-9]+(,[0-9]+)*' |
+             tr , '\n' | sort -n | uniq -c | awk '{ print $2 ":" $1 }')
+    bad=$(awk -F: '$1 % 30 != 0 || $1 >= 360 || $2 > 2' <<<"$got_ph")
+    [ -z "$bad" ] && [ "$(wc -l <<<"$got_ph")" -eq 12 ]
+    ok $? "... each of the 12 phases shown once or twice (one per branch), nothing else" \
+        "$(echo $got_ph)" "$fig"
+    ! grep -nE '°(k=|[0-9])|[0-9]k=|k=[0-9.]+,?k=' <<<"$fig"
+    ok $? "... no two labels touch or run into each other" "$fig"
+done
+# the same layout on a graphic page: a label set away from its point is
+# tied to it by a line (the script gnuplot would run)
+DETUNE_GNUPLOT=/nonexistent run -e "$R; set terminal png size 800,600; set output 'g.png'; plot locus 0.8 1.6 0.04"
+grep -q 'with vectors nohead' g.gp && grep -q '^set lmargin at screen' g.gp && grep -q '^set xrange \[' g.gp
+ok $? "on a PNG the labels set further away are tied to their points (fixed ranges and margins)" \
+    "$(grep -n 'nohead\|margin\|range' g.gp)"
 
 # ---- mode names along a branch, omega_h/omega_alpha across 1
 # A branch keeps its name (torsion column) from end to end; every phase has

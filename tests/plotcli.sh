@@ -5,7 +5,7 @@
 # user's labels, bad arguments, the data-file fallback without gnuplot, and
 # that a title or file name can never make gnuplot run anything.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
-plan 87    # fixed: a test that drops out fails the plan
+plan 88    # fixed: a test that drops out fails the plan
 cd "$SCRATCH" || exit 1
 
 GNUPLOT=$(command -v gnuplot)
@@ -114,9 +114,12 @@ if [ -n "$GNUPLOT" ]; then
     ! grep -q 'moment due' <<<"$OUT" && [ "$(grep -c 'β (deg)' <<<"$OUT")" -eq 2 ]
     ok $? "... and no moment panel" "$OUT"
 
+    # the title, wider than 79 columns, on two lines (split at a comma)
     run -e 'set terminal dumb; plot locus 0.8 1.6 0.1'
     expect 0 "plot locus draws on the dumb terminal" \
-        'Root locus, Cascade B, x_α = 0\.1, EA 50% chord, ω_h/ω_α = 0\.5, k = 0\.8\.\.\.1\.6' '^$'
+        'Root locus, Cascade B, x_α = 0\.1, EA 50% chord, ω_h/ω_α = 0\.5,' '^$'
+    grep -Eq '^ +k = 0\.8\.\.\.1\.6 +$' <<<"$OUT"
+    ok $? "locus: the title's second line, the k range" "$OUT"
     grep -q 'Re ω/ω_α' <<<"$OUT" && grep -q 'Im ω/ω_α' <<<"$OUT"
     ok $? "locus: both axis labels" "$OUT"
     grep -q 'stability boundary Im ω = 0' <<<"$OUT" && grep -Eq 'bending +b' <<<"$OUT" &&
@@ -169,7 +172,7 @@ if [ -n "$GNUPLOT" ]; then
     run -e 'set detuning 0.1; set terminal dumb; plot pressure 60 odd'
     expect 0 "plot pressure PHI odd of a detuned rotor" 'ε = 0\.1, k = 1, Φ = 60°, odd set' '^$'
 else
-    skip_n 27 "gnuplot is not installed"
+    skip_n 28 "gnuplot is not installed"
 fi
 
 # ---- bad arguments ----
