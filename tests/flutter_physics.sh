@@ -15,8 +15,9 @@ cd "$SCRATCH" || exit 1
 # The seed's typical section; EA = CG (x_alpha = 0).
 ROTOR='cascade B; set format csv; set mu 200 ralpha 0.5774 zeta 0.0025 xalpha 0'
 
-# table N: the Nth CSV table (header included) of the last output.
-table() { awk -v n="$1" '/^[a-z_]+,/ { t++ } t == n' <<<"$OUT"; }
+# table N: the Nth CSV table of the last output, header included, without the
+# blank line that parts it from the next (help set).
+table() { awk -v n="$1" '/^[a-z_]+,/ { t++ } t == n && NF' <<<"$OUT"; }
 # field NAME: that column of a CSV table on stdin (header dropped).
 field() { awk -F, -v name="$1" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i; next }
     { print $c }'; }

@@ -403,21 +403,22 @@ static void test_refusals(void)
 static void test_origin(void)
 {
     /* in vacuo, strong inertial coupling: the lower mode starts as the
-     * plunge oscillation below ratio 1 and as the pitch one above it */
-    const double ratios[4] = { 0.9, 0.99, 1.01, 1.1 };
+     * plunge oscillation below ratio 1 and as the pitch one above it; at 1
+     * itself the names are those of the limit from below */
+    const double ratios[5] = { 0.9, 0.99, 1.0, 1.01, 1.1 };
     int right = 0;
-    for (int i = 0; i < 4; i++) {
+    for (int i = 0; i < 5; i++) {
         dt_section s = section(100, 0.5, 0.4, 0, 0, ratios[i], 1.0);
         dt_structure st = dt_structure_uniform(&s);
         dt_mode m[2];
         int n, o[2];
         dt_modes_tuned(&s, NULL, 0, m, &n);
         if (dt_modes_origin(&st, 0, m, n, o) == DT_OK &&
-            o[0] == (ratios[i] < 1 ? DT_BENDING : DT_TORSION) && o[1] != o[0])
+            o[0] == (ratios[i] <= 1 ? DT_BENDING : DT_TORSION) && o[1] != o[0])
             right++;
     }
-    ok(right == 4, "in vacuo, x_a 0.4: the lower mode is bending below ratio 1, torsion above "
-       "(%d of 4 ratios)", right);
+    ok(right == 5, "in vacuo, x_a 0.4: the lower mode is bending below ratio 1 and at 1, "
+       "torsion above (%d of 5 ratios)", right);
 
     /* plate loads, mu 200, k from 0.3 to 2: a mode named bending at one k
      * goes on to the mode named bending at the next (followed by nearness),
@@ -481,8 +482,8 @@ static void test_origin(void)
     st = dt_structure_uniform(&s);
     dt_modes_tuned(&s, NULL, 0, m2, &n2);
     dt_status r1 = dt_modes_origin(&st, 0, m2, n2, o2);
-    ok(r1 == DT_OK && o2[0] != o2[1],
-       "omega_h = omega_a, zeta_h = zeta_a: one bending, one torsion");
+    ok(r1 == DT_OK && o2[0] == DT_BENDING && o2[1] == DT_TORSION,
+       "omega_h = omega_a, zeta_h = zeta_a: named as just below 1, the lower bending");
     /* SDOF: only torsion; a count that fits no problem is refused */
     int os[2] = { -1, -1 };
     ok(dt_modes_origin(&st, 1, m2, 1, os) == DT_OK && os[0] == DT_TORSION &&

@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "core/cascade.h"
 
@@ -31,6 +32,22 @@ static void name_branches(const dt_mode *before, const dt_mode *cur, int nm, con
     int rank[2] = { 0, 0 };
     for (int c = 0; c < nm; c++)
         branch[c] = origin[c] * per + rank[origin[c]]++;
+}
+
+/* The names of the modes of every phase at the first k (first[r * nm + j],
+ * DT_BENDING or DT_TORSION): by the natural mode each continues
+ * (dt_modes_origin), not by each point's energy rule, which can flip along
+ * a branch where bending and torsion frequencies come close. */
+static dt_status first_names(const dt_structure *st, int sdof, const dt_mode *modes, int np,
+                             int nm, int *first)
+{
+    for (int r = 0; r < np; r++) {
+        dt_status s = dt_modes_origin(st, sdof, &modes[(size_t)r * nm], nm,
+                                      first + (size_t)r * nm);
+        if (s != DT_OK)
+            return s;
+    }
+    return DT_OK;
 }
 
 dt_status dt_locus_points(const dt_flutter_problem *p, int nk, double *k, int only,
@@ -76,6 +93,15 @@ dt_status dt_locus_points(const dt_flutter_problem *p, int nk, double *k, int on
     /* the structure the modes were solved with (dt_flutter_modes) */
     dt_structure structure = p->per == 1 ? dt_structure_uniform(&p->structure.set[0])
                                          : p->structure;
+    int *first = malloc(sizeof *first * (size_t)np * (size_t)nm);
+    st = first ? first_names(&structure, p->sdof, modes, np, nm, first) : DT_ENOMEM;
+    if (st != DT_OK) {
+        *at = 0;
+        free(first);
+        free(modes);
+        free(out);
+        return st;
+    }
     int m = 0;
     for (int r = 0; r < np; r++) {
         /* the resonances of this phase inside the list's k range */
@@ -89,18 +115,9 @@ dt_status dt_locus_points(const dt_flutter_problem *p, int nk, double *k, int on
             int brk = 0;
             for (int j = 0; i > 0 && j < nres; j++)
                 brk |= res[j] > k[i - 1] && res[j] <= k[i];
-            /* Branches are named by the natural mode they continue, not
-             * by each point's energy rule, which can flip along a branch
-             * where bending and torsion frequencies come close. */
             const dt_mode *md = &modes[((size_t)i * np + r) * nm];
             int origin[4];
-            st = i ? DT_OK : dt_modes_origin(&structure, p->sdof, md, nm, origin);
-            if (st != DT_OK) {
-                *at = i;
-                free(modes);
-                free(out);
-                return st;
-            }
+            memcpy(origin, first + (size_t)r * nm, sizeof *origin * (size_t)nm);
             int branch[4];
             name_branches(i ? md - (size_t)np * nm : NULL, md, nm, prev, origin, branch);
             for (int j = 0; j < nm; j++) {
@@ -113,6 +130,7 @@ dt_status dt_locus_points(const dt_flutter_problem *p, int nk, double *k, int on
             }
         }
     }
+    free(first);
     free(modes);
     *pt = out;
     *n = m;

@@ -35,8 +35,10 @@ void dt_table_begin(dt_table *t, struct dt_session *s, int ncols, const char *co
     if (t->csv) {
         /* Several tables in one CSV stream: every one after the first
          * starts with a blank line, then its header, whatever its columns,
-         * so a reader splits the stream at blank lines (help set). */
-        if (s->csv_stream == s->out)
+         * so a reader splits the stream at blank lines (help set).  A
+         * stream at its start holds no table yet, whatever was there
+         * before: a new file can reuse a closed one's FILE. */
+        if (s->csv_stream == s->out && ftell(s->out) != 0)
             fputc('\n', s->out);
         s->csv_stream = s->out;
     }

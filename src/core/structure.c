@@ -435,12 +435,24 @@ dt_status dt_modes_origin(const dt_structure *st, int sdof, const dt_mode *modes
         const dt_section *s = &st->set[cs[i].set];
         M0[i] = inertia(s, cs[i].dof, cs[i].dof) / stiffness(s, cs[i].dof);
     }
+    /* Where a plunge and a pitch frequency coincide (omega_h = omega_alpha,
+     * zeta_h = zeta_alpha) no path tells the two natural modes apart: name
+     * the modes as the limit omega_h/omega_alpha -> 1 from below, continuous
+     * with the ratios under 1, by lowering the plunge frequencies a
+     * millionth (the coupling, far larger, is not changed by it). */
+    int coincide = 0;
+    for (int i = 0; i < n; i++)
+        for (int l = 0; l < n; l++)
+            coincide |= cs[i].dof == 0 && cs[l].dof == 1 &&
+                        cabs(M0[i] - M0[l]) <= 1e-9 * cabs(M0[l]);
+    for (int i = 0; coincide && i < n; i++)
+        if (cs[i].dof == 0)
+            M0[i] *= 1 + 2e-6;   /* Omega0 = 1/gamma_h^2: gamma_h a millionth lower */
     /* Follow each eigenvalue of M(t) = M0 + t (M - M0) from t = 1 down to
      * t_end, with a linear predictor and steps halved until the continuation
-     * is unambiguous.  t_end is not 0: there, coinciding uncoupled
-     * frequencies would leave the eigenvectors undetermined, while just
-     * above 0 they are the limits the coupling selects. */
-    const double t_end = 1e-7;
+     * is unambiguous.  t_end is not 0 but small enough that the eigenvectors
+     * there are the coordinates' to within the coupling's t_end-th part. */
+    const double t_end = 1e-9;
     double complex lam[MAXN], slope[MAXN] = { 0 }, mu[MAXN], pred[MAXN], Mt[MAXN][MAXN];
     int perm[MAXN];
     for (int j = 0; j < n; j++)

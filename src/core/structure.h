@@ -96,8 +96,8 @@ dt_status dt_modes_detuned(const dt_structure *s, const dt_influence *aero, int 
  * the plunge oscillation at omega_h bending on either side of
  * omega_h/omega_alpha = 1, and every phase has as many bending modes as
  * plunge coordinates.  Where the uncoupled frequencies coincide (omega_h =
- * omega_alpha with zeta_h = zeta_alpha) the name is the energy rule's at
- * vanishing coupling.  With strong coupling (a small mass ratio) the path
+ * omega_alpha with zeta_h = zeta_alpha) no path tells the two apart: the
+ * names are then their limit as omega_h/omega_alpha -> 1 from below.  With strong coupling (a small mass ratio) the path
  * from full to no coupling can pass an exceptional point at some k, where
  * the name of a branch would change: a caller following a branch over k
  * names it once and follows it (dt_modes_follow).

@@ -244,9 +244,10 @@ typedef struct {
 
 /* Root locus (seed figs 9-10): Im against Re of omega/omega_alpha, bending and
  * torsion in different point types and colours, each branch labelled with its
- * phase at its lowest-k point (where the branches lie furthest apart) unless
- * that label would overprint another, and the stability boundary Im = 0 (a
- * mode grows when Im omega < 0). */
+ * phase at its lowest-k point (where the branches lie furthest apart), the
+ * stability boundary Im = 0 (a mode grows when Im omega < 0) with each
+ * crossing's k; the labels laid out so that none overprints another
+ * (fig_locus.c). */
 dt_plot_status dt_plot_locus(dt_plotter *p, const dt_plot_settings *s,
                              const dt_plot_locus_point *pt, int n,
                              const char *note, char *err, size_t errlen);
