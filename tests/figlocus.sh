@@ -8,7 +8,8 @@
 PROBE=${PNG_PROBE:-$PWD/png_probe}
 cd "$SCRATCH" || exit 1
 GP=${DETUNE_GNUPLOT:-gnuplot}
-command -v "$GP" >/dev/null 2>&1 || skip_all "gnuplot is not installed"
+command -v "$GP" >/dev/null 2>&1 || skip_all gnuplot "gnuplot is not installed"
+plan 27    # fixed: a test that drops out fails the plan
 unset DISPLAY WAYLAND_DISPLAY
 R='cascade B; set detuning 0 ea 0.5 xalpha -0.1 mu 200 ralpha 0.5774 zeta 0.0025 ratio 1.2'
 
@@ -61,6 +62,8 @@ if [ -x "$PROBE" ]; then
     size=$("$PROBE" f10.png)
     [ "$size" = "800 700" ] && [ "$(stat -c %s f10.png)" -gt 20000 ]
     ok $? "f10.png is a valid 800 x 700 PNG with content" "$size $(stat -c %s f10.png)"
+else
+    skip 2 png_probe "the png_probe test program was not built"
 fi
 
 # ---- labels that stay readable in a cluster (fig 10's torsion stack), as
@@ -93,6 +96,10 @@ for cols in 80 120; do
     ! grep -nE '°(k=|[0-9])|[0-9]k=|k=[0-9.]+,?k=' <<<"$fig"
     ok $? "... no two labels touch or run into each other" "$fig"
 done
+# a page too small for the figure's margins keeps gnuplot's own layout
+run -e "$R; set terminal dumb size 30,12; plot locus 0.8 1.6 0.1"
+# (gnuplot may warn that the legend hardly fits)
+expect 0 "a 30 x 12 text page still draws the locus (gnuplot's own margins, no labels)" 'Re ω/ω_α' ''
 # the same layout on a graphic page: a label set away from its point is
 # tied to it by a line (the script gnuplot would run)
 DETUNE_GNUPLOT=/nonexistent run -e "$R; set terminal png size 800,600; set output 'g.png'; plot locus 0.8 1.6 0.04"

@@ -88,6 +88,7 @@ typedef struct {
     double L, R, B, T;       /* the graph's border */
     double cw, ch;           /* one character of the labels' font */
     int ncols, nrows;        /* label cells inside the border */
+    int laid_out;            /* the page holds the margins: labels are laid out */
 } view;
 
 /* Character sizes of gnuplot 5.4's default font and of `font ',8'` (the
@@ -143,6 +144,7 @@ static void locus_view(const dtp_job *job, const dt_plot_locus_point *q, int m, 
         v->cw = v->ch = 1;
         v->ncols = (int)(v->R - v->L) - 1;   /* the columns between the borders */
         v->nrows = (int)(v->T - v->B) - 1;
+        v->laid_out = v->ncols >= 20 && v->nrows >= 5;
         return;
     }
     double hc, vc;
@@ -156,6 +158,9 @@ static void locus_view(const dtp_job *job, const dt_plot_locus_point *q, int m, 
     v->T = v->H - 3 * vc; /* the title */
     v->ncols = (int)((v->R - v->L) / v->cw);
     v->nrows = (int)((v->T - v->B) / v->ch);
+    /* a page too small for these margins keeps gnuplot's own layout, and
+     * has no room for labels either */
+    v->laid_out = v->ncols >= 20 && v->nrows >= 5;
 }
 
 static double page_x(const view *v, double re)
@@ -620,9 +625,10 @@ static void locus_commands(dtp_script *sc, const dtp_job *job, const view *v,
     double sw = v->dumb ? v->W - 1 : v->W, sh = v->dumb ? v->H - 1 : v->H;
     dtp_cmdf(sc, "set xrange [%s:%s]\nset yrange [%s:%s]\n", dtp_num(x0, v->x0),
              dtp_num(x1, v->x1), dtp_num(y0, v->y0), dtp_num(y1, v->y1));
-    dtp_cmdf(sc, "set lmargin at screen %.6f\nset rmargin at screen %.6f\n"
-             "set bmargin at screen %.6f\nset tmargin at screen %.6f\n",
-             v->L / sw, v->R / sw, v->B / sh, v->T / sh);
+    if (v->laid_out)
+        dtp_cmdf(sc, "set lmargin at screen %.6f\nset rmargin at screen %.6f\n"
+                 "set bmargin at screen %.6f\nset tmargin at screen %.6f\n",
+                 v->L / sw, v->R / sw, v->B / sh, v->T / sh);
     dtp_cmdf(sc, "set arrow 1 from graph 0, first 0 to graph 1, first 0 nohead back lt 8 lw 1 dt 2\n");
     dtp_cmdf(sc, "plot NaN with lines lt 8 lw 1 dt 2 title 'stability boundary Im ω = 0 (below: growing)'");
     if (D->joined) {
@@ -740,7 +746,7 @@ dt_plot_status dt_plot_locus(dt_plotter *p, const dt_plot_settings *s,
             cell_of(&v, Y.lab[k].re, Y.lab[k].im, &Y.lab[k].ai, &Y.lab[k].aj);
             label_text(&Y.lab[k]);
         }
-        if (v.ncols > 0 && v.nrows > 0) {
+        if (v.laid_out) {
             int i0;
             cell_of(&v, v.x0, 0, &i0, &Y.zero_row);
             mark_points(&Y, q, m);
