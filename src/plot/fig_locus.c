@@ -214,6 +214,7 @@ typedef struct {
     char text[256];
     int w;               /* characters */
     int i, j, placed;    /* its first cell */
+    int reach;           /* 1, or 3 for a label alone that needs room further off */
 } label;
 
 typedef struct {
@@ -352,11 +353,12 @@ static int crowd(const layout *Y, const label *L)
     return n;
 }
 
-/* Lay out every label: crossings' k first (they sit on one line), then
- * the phases; within each the most crowded first, while they have a
- * choice.  A label that finds no room joins the nearest label of its kind
- * and the layout starts again; one with none near, or alone, gets a wider
- * search, and is left out only when even that fails. */
+/* Lay out every label: the phases first, then the crossings' k (which
+ * have the free side of their line); within each the most crowded first,
+ * while they have a choice.  A label that finds no room joins the nearest
+ * label of its kind and the layout starts again; one with none near gets a
+ * wider search, and is left out only when even that fails.  Returns the
+ * labels left out, or -1 when out of memory. */
 static int layout_labels(layout *Y)
 {
     const view *v = Y->v;
@@ -369,7 +371,8 @@ static int layout_labels(layout *Y)
         free(score);
         return -1;
     }
-    for (int pass = 0; pass <= Y->n; pass++) {
+    /* each pass joins two labels, widens one's reach or leaves one out */
+    for (int pass = 0; pass <= 2 * Y->n; pass++) {
         memset(Y->used, 0, (size_t)v->ncols * (size_t)v->nrows);
         int no = 0;
         for (int k = 0; k < Y->n; k++) {
@@ -389,7 +392,7 @@ static int layout_labels(layout *Y)
         int failed = -1;
         for (int a = 0; a < no && failed < 0; a++) {
             label *L = &Y->lab[order[a]];
-            if (!place(Y, L, ri, rj))
+            if (!place(Y, L, ri * L->reach, rj * L->reach))
                 failed = order[a];
         }
         if (failed < 0)
@@ -415,9 +418,10 @@ static int layout_labels(layout *Y)
             continue;
         }
         /* alone: look further, else leave it out */
-        if (!place(Y, F, 3 * ri, 3 * rj)) {
+        if (F->reach == 1) {
+            F->reach = 3;
+        } else {
             F->into = failed;   /* out of the layout */
-            F->placed = 0;
             dropped++;
         }
     }
@@ -460,7 +464,8 @@ static void locus_data(locus_blocks *D, const dt_plot_locus_point *q, int m, lab
                 dtp_rowf(sc, D->cross, "%s 0 %s\n", dtp_num(a, re), dtp_num(c, kk));
                 D->ncross++;
                 label *L = &lab[(*nlab)++];
-                *L = (label){ .kind = K_LABEL, .re = re, .im = 0, .nval = 1, .into = -1 };
+                *L = (label){ .kind = K_LABEL, .re = re, .im = 0, .nval = 1, .into = -1,
+                              .reach = 1 };
                 L->val[0] = kk;
             }
         }
@@ -486,7 +491,7 @@ static void locus_data(locus_blocks *D, const dt_plot_locus_point *q, int m, lab
         if (new_branch) {
             label *L = &lab[(*nlab)++];
             *L = (label){ .kind = PHASE_LABEL, .re = creal(q[i].omega), .im = cimag(q[i].omega),
-                          .nval = 1, .into = -1 };
+                          .nval = 1, .into = -1, .reach = 1 };
             L->val[0] = q[i].phase_deg;
         }
     }
