@@ -8,7 +8,8 @@
 PROBE=${PNG_PROBE:-$PWD/png_probe}
 cd "$SCRATCH" || exit 1
 GP=${DETUNE_GNUPLOT:-gnuplot}
-command -v "$GP" >/dev/null 2>&1 || skip_all "gnuplot is not installed"
+command -v "$GP" >/dev/null 2>&1 || skip_all gnuplot "gnuplot is not installed"
+plan 27    # fixed: a test that drops out fails the plan
 unset DISPLAY WAYLAND_DISPLAY
 R='cascade B; set detuning 0 ea 0.5 xalpha -0.1 mu 200 ralpha 0.5774 zeta 0.0025 ratio 1.2'
 
@@ -16,8 +17,8 @@ run -e "$R; set terminal dumb; plot locus 0.8 1.6 0.04 data l.csv"
 expect 0 "fig 10's locus as text, with its CSV" 'k increasing' '^$'
 grep -q 'Im ω = 0 at k' <<<"$OUT"
 ok $? "... the legend names the arrows and the Im = 0 marks" "$OUT"
-grep -Eq '[0-9]+,[0-9]+(,[0-9]+)*(,\.\.\.)?°' <<<"$OUT"
-ok $? "... a cluster's phases share one label (\"30,60°\")" "$OUT"
+grep -Eq '(^|[^0-9,])(0|[1-9][0-9]*)°' <<<"$OUT"
+ok $? "... with the phases as labels (\"30°\")" "$OUT"
 branches=$(awk '/^series,segment,re,im,k,phase_deg,torsion$/ { on = 1; next } /^$/ { on = 0 } on' l.csv)
 crossings=$(awk '/^series,segment,re,im,k$/ { on = 1; next } /^$/ { on = 0 } on' l.csv)
 [ -n "$branches" ]
@@ -61,6 +62,88 @@ if [ -x "$PROBE" ]; then
     size=$("$PROBE" f10.png)
     [ "$size" = "800 700" ] && [ "$(stat -c %s f10.png)" -gt 20000 ]
     ok $? "f10.png is a valid 800 x 700 PNG with content" "$size $(stat -c %s f10.png)"
+else
+    skip 2 png_probe "the png_probe test program was not built"
 fi
+
+# ---- labels that stay readable in a cluster (fig 10's torsion stack), as
+# text at 80 and 120 columns: every label whole, none touching another.
+# What a label says is checked against the figure's own numbers: each k
+# shown is the k of a crossing (as %.3g), every crossing's k is shown, each
+# phase shown is a rotor phase, and every phase is shown (on one or both of
+# its branches).  An overprinted label would leave a k or phase that is none
+# of these, or two labels run together.
+for cols in 80 120; do
+    COLUMNS=$cols run -e "$R; set terminal dumb; plot locus 0.8 1.6 0.04 data c$cols.csv"
+    expect 0 "fig 10's locus at $cols columns" 'Root locus' '^$'
+    fig=$OUT
+    # characters, not bytes: the UTF-8 continuation bytes (of ω, α, °) dropped
+    width=$(LC_ALL=C sed 's/[\x80-\xbf]//g' <<<"$fig" | awk '{ if (length > w) w = length } END { print w }')
+    [ "$width" -le $((cols - 1)) ] && [ "$width" -ge $((cols - 4)) ]
+    ok $? "... as wide as the terminal less one column ($width)" "$fig"
+    want_k=$(awk '/^series,segment,re,im,k$/ { on = 1; next } /^$/ { on = 0 } on' c$cols.csv |
+             awk -F, '{ printf "%.3g\n", $5 }' | sort -u)
+    got_k=$(grep -oE 'k=[0-9.]+(,[0-9.]+)*' <<<"$fig" | sed 's/^k=//' | tr , '\n' | sort -u)
+    [ -n "$want_k" ] && [ "$want_k" = "$got_k" ]
+    ok $? "... every crossing's k is shown, and only those ($(wc -w <<<"$want_k") values)" \
+        "want: $(echo $want_k)" "got: $(echo $got_k)" "$fig"
+    got_ph=$(grep -oE '(^|[^0-9.,=])[0-9]+(,[0-9]+)*(,…)?°' <<<"$fig" | grep -oE '[0-9]+(,[0-9]+)*' |
+             tr , '\n' | sort -n | uniq -c | awk '{ print $2 ":" $1 }')
+    bad=$(awk -F: '$1 % 30 != 0 || $1 >= 360 || $2 > 2' <<<"$got_ph")
+    [ -z "$bad" ] && [ "$(wc -l <<<"$got_ph")" -eq 12 ]
+    ok $? "... each of the 12 phases shown once or twice (one per branch), nothing else" \
+        "$(echo $got_ph)" "$fig"
+    ! grep -nE '°(k=|[0-9])|[0-9]k=|k=[0-9.]+,?k=' <<<"$fig"
+    ok $? "... no two labels touch or run into each other" "$fig"
+done
+# a page too small for the figure's margins keeps gnuplot's own layout
+run -e "$R; set terminal dumb size 30,12; plot locus 0.8 1.6 0.1"
+# (gnuplot may warn that the legend hardly fits)
+expect 0 "a 30 x 12 text page still draws the locus (gnuplot's own margins, no labels)" 'Re ω/ω_α' ''
+# the same layout on a graphic page: a label set away from its point is
+# tied to it by a line (the script gnuplot would run)
+DETUNE_GNUPLOT=/nonexistent run -e "$R; set terminal png size 800,600; set output 'g.png'; plot locus 0.8 1.6 0.04"
+grep -q 'with vectors nohead' g.gp && grep -q '^set lmargin at screen' g.gp && grep -q '^set xrange \[' g.gp
+ok $? "on a PNG the labels set further away are tied to their points (fixed ranges and margins)" \
+    "$(grep -n 'nohead\|margin\|range' g.gp)"
+
+# ---- mode names along a branch, omega_h/omega_alpha across 1
+# A branch keeps its name (torsion column) from end to end; every phase has
+# one bending and one torsion mode at every k; a branch goes on to the
+# nearer point (its pairing with the next k is the nearer of the two, so
+# no two branches trade places); and which is which: bending is the lower
+# branch in Re omega below ratio 1 and the upper one above it.
+names_bad="" follow_bad="" order_bad=""
+for r in 0.9 0.95 1 1.05 1.1; do
+    run -e "$R; set ratio $r; set terminal dumb; plot locus 0.6 1.6 0.05 data s$r.csv"
+    [ "$RC" -eq 0 ] || names_bad+="ratio $r failed: $ERR; "
+    b=$(awk '/^series,segment,re,im,k,phase_deg,torsion$/ { on = 1; next } /^$/ { on = 0 } on' s$r.csv)
+    names_bad+=$(awk -F, -v r="$r" '
+        { if (($2 in t) && t[$2] != $7) bad[$2] = 1; t[$2] = $7; n[$6 " " $5 " " $7]++ }
+        END { for (s in bad) printf "ratio %s segment %s changes its name; ", r, s
+              for (q in n) if (n[q] != 1) printf "ratio %s: %s (phase k torsion) %d times; ", r, q, n[q] }' <<<"$b")
+    follow_bad+=$(awk -F, -v r="$r" '
+        { i = int(($5 - 0.6) / 0.05 + 0.5); re[$6, i, $7] = $3; im[$6, i, $7] = $4; seg[$6, i, $7] = $2; ph[$6] = 1 }
+        function d(p, i, a, j, b) { return sqrt((re[p, i, a] - re[p, j, b])^2 + (im[p, i, a] - im[p, j, b])^2) }
+        END { for (p in ph) for (i = 1; i <= 20; i++) {
+                  if (seg[p, i, 0] != seg[p, i - 1, 0] || seg[p, i, 1] != seg[p, i - 1, 1]) continue
+                  if (d(p, i - 1, 0, i, 1) + d(p, i - 1, 1, i, 0) < d(p, i - 1, 0, i, 0) + d(p, i - 1, 1, i, 1))
+                      printf "ratio %s phase %s: the branches trade places at step %d; ", r, p, i } }' <<<"$b")
+    [ "$r" = 1 ] && continue
+    order_bad+=$(awk -F, -v r="$r" '
+        { re[$6 " " $5, $7] = $3; key[$6 " " $5] = 1 }
+        END { for (q in key) if ((r < 1) != (re[q, 0] < re[q, 1])) printf "ratio %s at %s: bending %s, torsion %s; ", r, q, re[q, 0], re[q, 1] }' <<<"$b")
+done
+[ -z "$names_bad" ]
+ok $? "ratio 0.9 ... 1.1: every branch keeps its name, one bending and one torsion mode per phase and k" "$names_bad"
+[ -z "$follow_bad" ]
+ok $? "... and no two branches of a phase trade places between two k" "$follow_bad"
+[ -z "$order_bad" ]
+ok $? "... bending is the lower branch below omega_h/omega_alpha = 1, the upper above" "$order_bad"
+# the energy rule of modes, point by point, is what the branch names replace:
+# at ratio 0.9 and k 0.6 some phase has both its modes called bending
+run -e "$R; set ratio 0.9 k 0.6 format csv; modes"
+awk -F, 'NR > 1 && $5 == "bending" { n[$1]++ } END { for (p in n) if (n[p] == 2) f = 1; exit !f }' <<<"$OUT"
+ok $? "(modes at ratio 0.9, k 0.6 calls both modes of a phase bending: why the locus names branches)" "$OUT"
 
 finish

@@ -34,11 +34,9 @@ struct dt_session {
                                            * (threads > 1; cli/solver.c) */
     struct dt_session_spare *spare;   /* the previous geometry's solver, cache and
                                        * workers (cli/solver.c) */
-    /* The header of the last CSV table written and the stream it went to
-     * (table.c): the next table of other columns there starts after a
-     * blank line. */
+    /* The stream the last CSV table went to (table.c): the next table
+     * there starts after a blank line. */
     FILE *csv_stream;
-    char csv_header[512];
     /* ---- plotting (cmd_plot.c) ---- */
     /* The session's plotter and its gnuplot, made by the first plot command
      * (gnuplot's messages go to err, the dumb terminal's text to out);
