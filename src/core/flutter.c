@@ -540,33 +540,12 @@ enum { ADAPT_MAXSAMPLES = 4000 };
 static void match_modes(const sample *a, const sample *b, int *perm)
 {
     int n = a->nm < b->nm ? a->nm : b->nm;
-    double best = INFINITY;
-    int q[4];
-    for (int i = 0; i < n; i++)
-        perm[i] = i;
-    for (int c = 0; c < 256; c++) {
-        int used = 0, ok = 1;
-        for (int j = 0, x = c; j < 4; j++, x /= 4) {
-            q[j] = x % 4;
-            if (j < n && (q[j] >= n || (used & (1 << q[j])))) {
-                ok = 0;
-                break;
-            }
-            if (j < n)
-                used |= 1 << q[j];
-            else if (q[j] != 0)
-                ok = 0;
-        }
-        if (!ok)
-            continue;
-        double cost = 0;
-        for (int j = 0; j < n; j++)
-            cost += cabs(a->mw[j] - b->mw[q[j]]);
-        if (cost < best) {
-            best = cost;
-            memcpy(perm, q, (size_t)n * sizeof *perm);
-        }
+    dt_mode ma[4], mb[4];
+    for (int j = 0; j < n; j++) {
+        ma[j].omega = a->mw[j];
+        mb[j].omega = b->mw[j];
     }
+    dt_modes_follow(ma, mb, n, perm);   /* the least total |delta omega| */
 }
 
 /* Segment i's mode continuation perm[4 i ..] and the modes' signed slopes
