@@ -143,47 +143,58 @@ static void hankel(double x, hankel_form *h)
     h->q1 = cheb_sum(cq[1], NB, t);
 }
 
+/* The region-A polynomial f (F_J0 ...) at x <= XA, on the piece of x. */
+static double fit(const double *m, int f, double u)
+{
+    return horner(m + f * (DEG + 1), u);
+}
+
+/* Region B: J0 and J1 from the Hankel form (cos chi_1 = s0, sin chi_1 = -c0). */
+static void hankel_j(const hankel_form *h, double *j0, double *j1)
+{
+    *j0 = h->a * (h->p0 * h->c0 - h->q0 * h->s0);
+    *j1 = h->a * (h->p1 * h->s0 + h->q1 * h->c0);
+}
+
 void dt_bessel_j01(double x, double *j0, double *j1)
 {
     pthread_once(&fitted, fit_all);
     if (x <= XA) {
         double u;
         const double *m = piece(x, &u);
-        *j0 = horner(m + F_J0 * (DEG + 1), u);
-        *j1 = x * horner(m + F_J1X * (DEG + 1), u);
+        *j0 = fit(m, F_J0, u);
+        *j1 = x * fit(m, F_J1X, u);
         return;
     }
     hankel_form h;
     hankel(x, &h);
-    /* cos chi_1 = s0, sin chi_1 = -c0 */
-    *j0 = h.a * (h.p0 * h.c0 - h.q0 * h.s0);
-    *j1 = h.a * (h.p1 * h.s0 + h.q1 * h.c0);
+    hankel_j(&h, j0, j1);
 }
 
 double dt_bessel_j1x(double x)
 {
-    pthread_once(&fitted, fit_all);
+    double j0, j1;
     if (x <= XA) {
         double u;
+        pthread_once(&fitted, fit_all);
         const double *m = piece(x, &u);
-        return horner(m + F_J1X * (DEG + 1), u);
+        return fit(m, F_J1X, u);
     }
-    double j0, j1;
     dt_bessel_j01(x, &j0, &j1);
     return j1 / x;
 }
 
 void dt_bessel_j12s(double x, double *j1x, double *j2x2)
 {
-    pthread_once(&fitted, fit_all);
+    double j0, j1;
     if (x <= XA) {
         double u;
+        pthread_once(&fitted, fit_all);
         const double *m = piece(x, &u);
-        *j1x = horner(m + F_J1X * (DEG + 1), u);
-        *j2x2 = horner(m + F_J2X2 * (DEG + 1), u);
+        *j1x = fit(m, F_J1X, u);
+        *j2x2 = fit(m, F_J2X2, u);
         return;
     }
-    double j0, j1;
     dt_bessel_j01(x, &j0, &j1);   /* J2 = 2 J1/x - J0: no cancellation past x = 8 */
     *j1x = j1 / x;
     *j2x2 = (2.0 * *j1x - j0) / (x * x);
@@ -196,16 +207,15 @@ void dt_bessel_jy01(double x, double *j0, double *j1, double *y0, double *y1)
         double u;
         const double *m = piece(x, &u);
         double l = M_2_PI * log(0.5 * x);
-        *j0 = horner(m + F_J0 * (DEG + 1), u);
-        *j1 = x * horner(m + F_J1X * (DEG + 1), u);
-        *y0 = l * *j0 + horner(m + F_G0 * (DEG + 1), u);
-        *y1 = l * *j1 - M_2_PI / x + horner(m + F_G1 * (DEG + 1), u);
+        *j0 = fit(m, F_J0, u);
+        *j1 = x * fit(m, F_J1X, u);
+        *y0 = l * *j0 + fit(m, F_G0, u);
+        *y1 = l * *j1 - M_2_PI / x + fit(m, F_G1, u);
         return;
     }
     hankel_form h;
     hankel(x, &h);
-    *j0 = h.a * (h.p0 * h.c0 - h.q0 * h.s0);
-    *j1 = h.a * (h.p1 * h.s0 + h.q1 * h.c0);
+    hankel_j(&h, j0, j1);
     /* Y_n = a (P_n sin chi_n + Q_n cos chi_n) */
     *y0 = h.a * (h.p0 * h.s0 + h.q0 * h.c0);
     *y1 = h.a * (-h.p1 * h.c0 + h.q1 * h.s0);
