@@ -2,6 +2,7 @@
 #include "chordgrid.h"
 
 #include <gsl/gsl_integration.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,9 +26,14 @@ dt_status dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double me
     memset(g, 0, sizeof *g);
     if (order < 2 || order > DT_GRID_MAXORDER || npts < 0)
         return DT_EINVAL;
-    double *tmp = malloc(sizeof(double) * (npts > 0 ? npts : 1));
-    if (!tmp)
+    /* brk holds at most every interior point and both ends */
+    g->brk = malloc(sizeof(double) * ((size_t)npts + 2));
+    double *tmp = malloc(sizeof(double) * (npts > 0 ? (size_t)npts : 1));
+    if (!g->brk || !tmp) {
+        free(tmp);
+        dt_grid_free(g);
         return DT_ENOMEM;
+    }
     int m = 0;
     for (int i = 0; i < npts; i++)
         if (pts[i] > merge && pts[i] < 1.0 - merge)
@@ -35,21 +41,19 @@ dt_status dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double me
     qsort(tmp, m, sizeof *tmp, cmp_double);
     g->brk[0] = 0.0;
     g->npieces = 0;
-    for (int i = 0; i < m; i++) {
-        if (tmp[i] - g->brk[g->npieces] < merge)
-            continue;
-        if (g->npieces + 1 >= DT_GRID_MAXPIECES) {   /* never dropped silently */
-            free(tmp);
-            return DT_ERESOLUTION;
-        }
-        g->brk[++g->npieces] = tmp[i];
-    }
+    for (int i = 0; i < m; i++)
+        if (!(tmp[i] - g->brk[g->npieces] < merge))
+            g->brk[++g->npieces] = tmp[i];
     free(tmp);
     g->brk[++g->npieces] = 1.0;
+    if (g->npieces > INT_MAX / order) {   /* node indices are ints: a fixed limit */
+        dt_grid_free(g);
+        return DT_ERESOLUTION;
+    }
     g->order = order;
     g->n = g->npieces * order;
-    g->x = malloc(sizeof(double) * g->n);
-    g->w = malloc(sizeof(double) * g->n);
+    g->x = malloc(sizeof(double) * (size_t)g->n);
+    g->w = malloc(sizeof(double) * (size_t)g->n);
     if (!g->x || !g->w) {
         dt_grid_free(g);
         return DT_ENOMEM;
@@ -73,9 +77,11 @@ dt_status dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double me
 
 void dt_grid_free(dt_chord_grid *g)
 {
+    free(g->brk);
     free(g->x);
     free(g->w);
-    g->x = g->w = NULL;
+    g->brk = g->x = g->w = NULL;
+    g->npieces = g->n = 0;
 }
 
 int dt_grid_piece(const dt_chord_grid *g, double y)

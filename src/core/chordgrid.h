@@ -11,13 +11,18 @@
 #include "status.h"
 
 /* Pieces: high solidity and M cos(xi) -> 1 put many Mach-wave impacts on a
- * chord (each near image's breakpoints shifted); past the limit the build
- * says so (DT_ERESOLUTION), it never drops a breakpoint. */
+ * chord (each near image's breakpoints shifted: an inner grid of solidity 5
+ * at M cos(xi) 0.97 has over 600), so the breakpoints are stored as many as
+ * there are; a breakpoint is never dropped.  DT_GRID_MAXPIECES bounds only
+ * callers' fixed scratch for the breakpoints they collect themselves (the
+ * collocation grid's Mach-wave impacts, see aero.c); the grid itself has no
+ * limit but memory.  The order is bounded because callers keep per-piece
+ * interpolation weights on the stack. */
 enum { DT_GRID_MAXPIECES = 256, DT_GRID_MAXORDER = 32 };
 
 typedef struct {
     int npieces;
-    double brk[DT_GRID_MAXPIECES + 1];   /* 0 = brk[0] < ... < brk[npieces] = 1 */
+    double *brk;                         /* npieces + 1: 0 = brk[0] < ... < brk[npieces] = 1 */
     int order;                           /* nodes per piece */
     int n;                               /* npieces * order */
     double *x, *w;                       /* nodes and Gauss weights (n each) */
@@ -28,8 +33,9 @@ typedef struct {
 
 /* Build a grid from interior breakpoints (any order, duplicates and points
  * outside (0,1) ignored; points closer than `merge` are merged).  Returns
- * DT_OK, DT_EINVAL (order out of range), DT_ERESOLUTION (more pieces than
- * DT_GRID_MAXPIECES) or DT_ENOMEM. */
+ * DT_OK, DT_EINVAL (order out of range), DT_ERESOLUTION (more nodes than an
+ * int counts) or DT_ENOMEM; on failure the grid holds nothing to free.  The caller frees
+ * a built grid with dt_grid_free (also safe on a zeroed grid). */
 dt_status dt_grid_build(dt_chord_grid *g, const double *pts, int npts, double merge, int order);
 void dt_grid_free(dt_chord_grid *g);
 
