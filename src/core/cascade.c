@@ -42,6 +42,21 @@ dt_status dt_cascade_check(const dt_cascade *c, char *msg, unsigned long len)
                  "leading-edge locus only", ma);
         return refuse(msg, len, DT_EGEOMETRY, buf);
     }
+    /* Near-sonic axial flow: the same reason as the mach limit (B >= 0.2,
+     * nearer 1 transonic), now for the axial component.  As M cos(xi) -> 1 a
+     * leading edge's Mach wave runs almost along the leading-edge locus, so the
+     * disturbances of about sigma / (1 - (M cos xi)^2) blades pile up on each
+     * blade and the small-disturbance (linearised) assumption fails; the
+     * solver's work grows the same way (the blades whose waves reach a chord
+     * are summed directly). */
+    if (ma > DT_AXIAL_MACH_MAX) {
+        snprintf(buf, sizeof buf,
+                 "axial Mach number M cos(stagger) = %.6g must be <= %g: nearer 1 the axial flow "
+                 "is transonic (Mach waves run almost along the leading-edge locus), beyond "
+                 "linearized theory", ma,
+                 DT_AXIAL_MACH_MAX);
+        return refuse(msg, len, DT_EGEOMETRY, buf);
+    }
     return refuse(msg, len, DT_OK, "");
 }
 

@@ -31,9 +31,16 @@ typedef struct {
 /* Verdon's Cascade B: stagger 63.4 deg, solidity 1.497, M 1.281, 12 blades. */
 dt_cascade dt_cascade_b(void);
 
+/* The largest axial Mach number M cos(xi) accepted: beyond it the axial flow
+ * is near sonic and linearised theory does not hold (cascade.c says why);
+ * sqrt(1 - 0.97^2) = 0.24, the counterpart of the relative flow's
+ * B = sqrt(M^2 - 1) >= 0.2. */
+#define DT_AXIAL_MACH_MAX 0.97
+
 /* Check a cascade against the theory's domain.  Returns DT_OK, DT_EINVAL for a
  * value out of range, or DT_EGEOMETRY for M cos(xi) >= 1 (a supersonic
- * leading-edge locus).  When msg is not NULL a one-line English explanation
+ * leading-edge locus) or M cos(xi) > DT_AXIAL_MACH_MAX (near-sonic axial
+ * flow).  When msg is not NULL a one-line English explanation
  * naming the parameter and the allowed range is written to it (at most len
  * bytes, always terminated). */
 dt_status dt_cascade_check(const dt_cascade *c, char *msg, unsigned long len);
