@@ -65,3 +65,4 @@ include $(srcdir)/explore.am
 include $(srcdir)/flutter_cli.am
 include $(srcdir)/plotcli.am
 include $(srcdir)/fuzz.am
+include $(srcdir)/domain.am
