@@ -6,8 +6,11 @@
  *
  * What is asserted:
  *  - every search succeeds at both resolutions;
- *  - k_f (strict) and k_f,main agree between the resolutions to 1e-3 (or
- *    are both absent for the same reason), and so does the SDOF boundary;
+ *  - k_f (strict) and k_f,main agree between the resolutions to 2 ktol
+ *    (2e-4: each search brackets every edge to ktol = 1e-4, physics.md §3,
+ *    so two searches of converged damping curves land within 2 ktol of each
+ *    other; 3.5e-7 is seen), or are both absent for the same reason, and so
+ *    does the SDOF boundary;
  *  - at every entry, k_f,main within 0.015 of the seed's k_f (the agreement
  *    physics.md §4.5 expects of an exact model), and at the 28 entries where
  *    the seed names the flutter mode, that mode on the main boundary.
@@ -162,6 +165,11 @@ int main(void)
            "status %d, %ld loads)", s2, fine.aero_calls);
     if (s1 != DT_OK || s2 != DT_OK)
         return tap_done(&t);   /* the plan then fails too */
+    /* The resolution study's tolerance: both searches bracket each edge to
+     * o.ktol, so agreeing damping curves give boundaries within 2 ktol; a
+     * change of the coefficients by the resolution (<= 1e-4 relative, the
+     * solver's claim) that moved k_f further would show here. */
+    const double rtol = 2 * o.ktol;
 
     int strict_ok = 1, main_ok = 1;
     double worst_strict = 0, worst_main = 0;
@@ -172,12 +180,12 @@ int main(void)
         const t1_part *pt = &t1_parts[i];
         for (int j = 0; j < pt->n; j++) {
             const dt_flutter_result *a = &def.row[i][j].coupled, *b = &fine.row[i][j].coupled;
-            if (!same_kf(&a->strict, &b->strict, 1e-3)) {
+            if (!same_kf(&a->strict, &b->strict, rtol)) {
                 strict_ok = 0;
                 printf("# resolution changes k_f at x_alpha %g eps %g ratio %g: %.6f -> %.6f\n",
                        pt->xalpha, pt->eps, pt->ratio[j], a->strict.kf, b->strict.kf);
             }
-            if (!same_kf(&a->main, &b->main, 1e-3)) {
+            if (!same_kf(&a->main, &b->main, rtol)) {
                 main_ok = 0;
                 printf("# resolution changes k_f,main at x_alpha %g eps %g ratio %g: %.6f -> "
                        "%.6f\n", pt->xalpha, pt->eps, pt->ratio[j], a->main.kf, b->main.kf);
@@ -231,17 +239,18 @@ int main(void)
     printf("# %d of %d entries with a k_f,main lie within 0.015 of the seed's\n", within,
            compared);
     tap_ok(&t, named == 28, "the seed names the mode at 28 entries (%d)", named);
-    tap_ok(&t, strict_ok, "k_f (strict) unchanged by the refined resolution to 1e-3 at all 40 "
-           "entries, k in [0.5, 2.5] (largest change %.2e)", worst_strict);
-    tap_ok(&t, main_ok, "k_f,main unchanged by the refined resolution to 1e-3 at all 40 "
-           "entries (largest change %.2e)", worst_main);
+    tap_ok(&t, strict_ok, "k_f (strict) unchanged by the refined resolution to 2 ktol = %.0e "
+           "at all 40 entries, k in [0.5, 2.5] (largest change %.2e)", rtol, worst_strict);
+    tap_ok(&t, main_ok, "k_f,main unchanged by the refined resolution to 2 ktol = %.0e at all "
+           "40 entries (largest change %.2e)", rtol, worst_main);
     int sdof_ok = 1;
     for (int i = 0; i < T1_PARTS; i++) {
         const dt_flutter_result *a = &def.row[i][0].sdof, *b = &fine.row[i][0].sdof;
-        sdof_ok &= same_kf(&a->strict, &b->strict, 1e-3) && same_kf(&a->main, &b->main, 1e-3);
+        sdof_ok &= same_kf(&a->strict, &b->strict, rtol) && same_kf(&a->main, &b->main, rtol);
         printf("# SDOF x_alpha %g eps %g: k_f %.5f (refined %.5f), k_f,main %.5f\n",
                t1_parts[i].xalpha, t1_parts[i].eps, a->strict.kf, b->strict.kf, a->main.kf);
     }
-    tap_ok(&t, sdof_ok, "the SDOF boundaries are unchanged by the refined resolution to 1e-3");
+    tap_ok(&t, sdof_ok, "the SDOF boundaries are unchanged by the refined resolution to 2 ktol "
+           "= %.0e", rtol);
     return tap_done(&t);
 }
