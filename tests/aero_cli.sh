@@ -74,8 +74,13 @@ run -q -e 'cascade B; set k 1; aero'
 expect 0 "the table marks the phase within 1 degree of the resonance at 209.7 deg" '^ +210 .*resonance$' '^$'
 printf '%s\n' "$OUT" | grep -E '^ +(180|240) ' | grep -q resonance
 ok $((! $?)) "... and only that one" "$OUT"
-printf '%s\n' "$OUT" | grep -q 'estimated relative accuracy [0-9.]*e-0[5-9]'
-ok $? "the table states the accuracy estimate" "$OUT"
+# The estimate (default against refined resolution) must meet what the solver
+# claims, 4 significant digits (relative change < 1e-4, physics.md §4.7), and
+# be a measured change, not 0 (a refined solver that changed nothing would
+# not be refined).
+est=$(printf '%s\n' "$OUT" | sed -n 's/.*estimated relative accuracy \([0-9.e+-]*\) .*/\1/p')
+awk -v e="$est" 'BEGIN { exit !(e != "" && e + 0 > 0 && e + 0 < 1e-4) }'
+ok $? "the table states the accuracy estimate, within the claimed 1e-4 ($est)" "$OUT"
 
 run -q -e 'cascade B; set detuning 10%; set k 1; set format csv; influence'
 expect 0 "influence prints a CSV table" '^phi_deg,on,coef,set,re,im$' '^$'
