@@ -102,7 +102,22 @@ enum { NGEOM = sizeof geoms / sizeof geoms[0] };
  * is expected, and one that passes shows as a passing TODO (XPASS, which
  * fails make check) — the day the solver meets its claim there, the entry is
  * to be removed.  Every other failure is a real one.  (19 entries measured
- * before the fix, in 5 of them LAPACK failures, pass now and were removed.) */
+ * before the fix, in 5 of them LAPACK failures, pass now and were removed.)
+ * Their causes, found by refining one resolution parameter at a time
+ * (2026-12-17):
+ *   1/8/...: the far-field expansion (aero.c build_tail's term count).  At
+ *     M cos(xi) 0.95 the first far image lies at margin m = 1.35 from the
+ *     Mach cone; the rule nt = tail_terms log 1.43 / log m (12 terms) holds
+ *     m^-nt at Cascade B's level, but the fitted function varies faster at
+ *     k = 8, so two more terms are needed (tail_terms + 1: 1.8e-4 -> 1e-5
+ *     tuned; + 2: every coefficient below 5e-5, detuned too).  Doubling
+ *     near_dist changes nothing there: the far field starts at the cone
+ *     bound 1.25 / (sin xi - B cos xi) = 17.2 chords, beyond 2 x 4 spacings.
+ *     Raising order or inner_order changes nothing either.
+ *   2/2/alternate: the collocation order (aero.c order_at): order + 4 takes
+ *     the change from 1.4e-4 to 4e-7.  order_at grows the nodes with k
+ *     alone, but the jump oscillates like e^{-i delta x}, delta = k M^2/B^2
+ *     = 8.2 per chord at M 1.15 and k = 2 (5.1 at Cascade B). */
 static const struct { const char *id, *evidence; } known_misses[] = {
     { "1/8/tuned", "l_ah changes by 1.2e-4 with the resolution" },
     { "1/8/alternate", "l_ah changes by 5.2e-4 with the resolution" },
