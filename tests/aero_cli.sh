@@ -72,8 +72,10 @@ ok $? "k -> 0: aero's lift and moment meet the exact ray tracing ($cmp)"
 
 run -q -e 'cascade B; set k 1; aero'
 expect 0 "the table marks the phase within 1 degree of the resonance at 209.7 deg" '^ +210 .*resonance$' '^$'
-printf '%s\n' "$OUT" | grep -E '^ +(180|240) ' | grep -q resonance
-ok $((! $?)) "... and only that one" "$OUT"
+# inverted: the rows of 180 and 240 deg must be there, and neither marked
+near=$(printf '%s\n' "$OUT" | grep -E '^ +(180|240) ')
+[ "$(printf '%s\n' "$near" | grep -c .)" -eq 2 ] && lacks 'resonance' "$near"
+ok $? "... and only that one (the rows of 180 and 240 deg are unmarked)" "$OUT"
 # The estimate (default against refined resolution) must meet what the solver
 # claims, 4 significant digits (relative change < 1e-4, physics.md §4.7), and
 # be a measured change, not 0 (a refined solver that changed nothing would
