@@ -151,8 +151,8 @@ static void test_steps(void)
     /* A cross-check between parameters: M cos(stagger) < 1. */
     const dt_param *stagger = dt_param_find("stagger", err, sizeof err);
     snprintf(w[0], DT_STEP_WORDLEN, "mach");
-    snprintf(w[1], DT_STEP_WORDLEN, "2.2");
-    ok(set_words(&S.s, 2, w) == 0, "mach 2.2 is accepted at stagger 63.4");
+    snprintf(w[1], DT_STEP_WORDLEN, "2.1");   /* M cos(stagger) 0.94 <= 0.97 */
+    ok(set_words(&S.s, 2, w) == 0, "mach 2.1 is accepted at stagger 63.4");
     n = dt_step_words(stagger, &S.s.p, -10, w);
     dt_capture_begin(&S.s, &cap);
     rc = set_words(&S.s, n, w);
