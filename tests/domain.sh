@@ -20,8 +20,9 @@
 # B d = 0.007 chords: 70 reflections per chord) — costs 3 to 15 s a run at
 # k = 0.05 and minutes and gigabytes at k = 8 (help physics says why).  make
 # check runs k = 0.05 there (tuned at all three corners, detuning 0.1 at
-# M 3); the other runs are counted skips unless DETUNE_DOMAIN_FULL=1 (which
-# needs about 10 GB and half an hour).
+# M 3); the other runs are counted skips unless DETUNE_DOMAIN_FULL=1 (tuned
+# at k = 8 there took 45 s and 5 GB at M 3, 5 min and 10 GB at M 1.05;
+# with detuning, more).
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 cd "$SCRATCH" || exit 1
 
@@ -73,7 +74,7 @@ point() {   # the commands that set one grid point
 while read -r M X S K; do
     where="M $M, stagger $X, solidity $S, k $K"
     todo=$(runs "$M" "$X" "$S" "$K")
-    why="3 s to minutes and up to 10 GB a run (DETUNE_DOMAIN_FULL=1 runs it)"
+    why="3 s to minutes and 5 GB or more a run (DETUNE_DOMAIN_FULL=1 runs it)"
     if [[ " $todo " == *" tuned "* ]]; then
         run -q -e "$(point "$M" "$X" "$S" "$K"); aero"
         bad=$(finite_table 4 9)
