@@ -94,41 +94,32 @@ static const geometry geoms[] = {
     { 70.0, 2.0, 1.5, "xi 70, solidity 2, M cos xi 0.51" },
 };
 enum { NGEOM = sizeof geoms / sizeof geoms[0] };
-/* The checks the solver is known to fail (measured 2026-12-17 with the
- * corrected leading-edge term, issue 9; "G/K/CHECK", G the geometry's index):
- * one cross term of the detuned set at solidity 2 (the chord order: 9 nodes a
- * piece meet it).  The three at k = 8 and M cos(xi) = 0.95, where the far
- * field starts closest to the Mach cone, hold since the far-field fit takes
- * more terms above k = 2 (1e-5 and better).  They are TODO tests: a failure among them
- * is expected, and one that passes shows as a passing TODO (XPASS, which
- * fails make check) — the day the solver meets its claim there, the entry is
- * to be removed.  Every other failure is a real one.  (19 entries measured
- * before the fix, in 5 of them LAPACK failures, pass now and were removed.)
- * Their causes, found by refining one resolution parameter at a time
- * (2026-12-17):
- *   1/8/...: the far-field expansion (aero.c build_tail's term count).  At
- *     M cos(xi) 0.95 the first far image lies at margin m = 1.35 from the
- *     Mach cone; the rule nt = tail_terms log 1.43 / log m (12 terms) holds
- *     m^-nt at Cascade B's level, but the fitted function varies faster at
- *     k = 8, so two more terms are needed (tail_terms + 1: 1.8e-4 -> 1e-5
- *     tuned; + 2: every coefficient below 5e-5, detuned too).  Doubling
- *     near_dist changes nothing there: the far field starts at the cone
- *     bound 1.25 / (sin xi - B cos xi) = 17.2 chords, beyond 2 x 4 spacings.
- *     Raising order or inner_order changes nothing either.
- *   2/2/alternate: the collocation order (aero.c order_at): order + 4 takes
- *     the change from 1.4e-4 to 4e-7.  order_at grows the nodes with k
- *     alone, but the jump oscillates like e^{-i delta x}, delta = k M^2/B^2
- *     = 8.2 per chord at M 1.15 and k = 2 (5.1 at Cascade B). */
+/* The checks the solver is known to fail ("G/K/CHECK", G the geometry's
+ * index): none today.  They would be TODO tests: a failure among them
+ * expected, one that passes a passing TODO (XPASS, which fails make check),
+ * so the day the solver meets its claim the entry goes.  Every other failure
+ * is a real one.  The last four (2026-12-17), found by refining one
+ * resolution parameter at a time, hold since:
+ *   1/8/tuned, 1/8/alternate, 1/8/near2 (k = 8 at M cos(xi) 0.95): the
+ *     far-field expansion's term count (aero.c build_tail).  The first far
+ *     image lies at margin m = 1.35 from the Mach cone; nt = tail_terms
+ *     log 1.43 / log m holds m^-nt at Cascade B's level, but the fitted
+ *     function varies faster at k = 8: the fit now takes a term more per 2
+ *     in k beyond k = 2 (1.2e-4 -> 3.7e-6).
+ *   2/2/alternate (k = 2 at M 1.15): the collocation order (aero.c
+ *     order_at) grew with k alone, but the jump oscillates like e^{-i delta
+ *     x}, delta = k M^2/B^2 = 8.2 per chord here (5.1 at Cascade B); the
+ *     order now grows with delta where M^2/B^2 exceeds Cascade B's
+ *     (1.4e-4 -> 3.8e-7). */
 static const struct { const char *id, *evidence; } known_misses[] = {
-    { "2/2/alternate", "l_ah changes by 1.4e-4 with the resolution" },
+    { NULL, NULL },   /* the end of the list */
 };
-enum { NKNOWN = sizeof known_misses / sizeof known_misses[0] };
 
 static const char *known_miss(const geometry *g, double k, const char *check)
 {
     char id[64];
     snprintf(id, sizeof id, "%d/%g/%s", (int)(g - geoms), k, check);
-    for (int i = 0; i < NKNOWN; i++)
+    for (int i = 0; known_misses[i].id; i++)
         if (strcmp(known_misses[i].id, id) == 0)
             return known_misses[i].evidence;
     return NULL;

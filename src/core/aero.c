@@ -218,11 +218,17 @@ static int breakpoints(const dt_aero *a, double above, double below, double *pts
 }
 
 /* Nodes per piece at reduced frequency k: the pressure jump oscillates like
- * e^{-i delta x} (delta = k M^2/B^2), so beyond k = 1 the order grows with k
- * to keep the accuracy of the defaults (tests/test_aero checks k = 2 and 4). */
-static int order_at(int order, double k)
+ * e^{-i delta x} (delta = k M^2/B^2), so beyond Cascade B's rate at k = 1
+ * the order grows with k, or with delta where M^2/B^2 exceeds Cascade B's
+ * 2.56 (low supersonic Mach numbers), to keep the accuracy of the defaults
+ * (tests/test_aero checks k = 2 and 4, tests/test_regimes M 1.15 to 2.8 up to
+ * k = 8). */
+static const double CASCADE_B_DELTA = 2.5602;   /* delta/k of M 1.281 */
+
+static int order_at(int order, const dt_kg *kg)
 {
-    int o = order + (k > 1.0 ? (int)ceil(3.0 * (k - 1.0)) : 0);
+    double q = fmax(kg->k, kg->delta / CASCADE_B_DELTA);
+    int o = order + (q > 1.0 ? (int)ceil(3.0 * (q - 1.0)) : 0);
     return o > DT_GRID_MAXORDER ? DT_GRID_MAXORDER : o;
 }
 
@@ -416,7 +422,7 @@ static dt_status build_inner_grid(const dt_aero *a, kstate *s, int r)
             }
         }
     }
-    dt_status st = dt_grid_build(&s->bl[r].ig, pts, n, 1e-9, order_at(a->res.inner_order, s->k));
+    dt_status st = dt_grid_build(&s->bl[r].ig, pts, n, 1e-9, order_at(a->res.inner_order, &s->kg));
     free(pts);
     return st;
 }
@@ -649,7 +655,7 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
         double below = (r > 0 ? s->c[r - 1] : s->c[K - 1] - s->P) - s->c[r];
         double pts[2 * DT_GRID_MAXPIECES];
         int n = breakpoints(a, above, below, pts, 2 * DT_GRID_MAXPIECES);
-        st = n < 0 ? DT_ERESOLUTION : dt_grid_build(&s->bl[r].g, pts, n, 1e-9, order_at(a->res.order, k));
+        st = n < 0 ? DT_ERESOLUTION : dt_grid_build(&s->bl[r].g, pts, n, 1e-9, order_at(a->res.order, &s->kg));
         if (st != DT_OK)
             goto fail;
     }
