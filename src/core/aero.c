@@ -1026,6 +1026,14 @@ dt_status dt_aero_pressure(dt_aero *a, double k, double phase, int per, int blad
     return DT_OK;
 }
 
+double dt_aero_k_resolved(double mach)
+{
+    dt_aero_resolution r = dt_aero_default_resolution();
+    double q = 1.0 + (DT_GRID_MAXORDER - r.order) / 3.0;   /* order_at reaches the cap */
+    double rate = mach * mach / (mach * mach - 1.0) / CASCADE_B_DELTA;
+    return rate > 1.0 ? q / rate : q;
+}
+
 int dt_aero_unknowns(const dt_aero *a, int per)
 {
     if (per < 1 || per > MAXPER || !a->st[per - 1].valid)

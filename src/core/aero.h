@@ -68,6 +68,13 @@ dt_status dt_aero_pressure(dt_aero *a, double k, double phase, int per, int blad
 dt_status dt_aero_accuracy(const dt_cascade *c, int per, double k, double phase, double x0,
                            double *worst);
 
+/* The reduced frequency above which the default chord order would exceed
+ * DT_GRID_MAXORDER nodes a piece and is capped there, so that the
+ * coefficients are less accurate than the defaults' claim (at low supersonic
+ * Mach numbers, where the jump oscillates like e^{-i k M^2/B^2 x}: about 9.3
+ * for M >= 1.281, 2.2 at M 1.05).  Callers warn the user beyond it. */
+double dt_aero_k_resolved(double mach);
+
 /* Size of the last linear system solved (unknowns), for reports. */
 int dt_aero_unknowns(const dt_aero *a, int per);
 
