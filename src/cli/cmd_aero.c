@@ -35,16 +35,16 @@ static int mark_resonances(const dt_cascade *c, int per, double k, const double 
 
 static void accuracy_note(struct dt_session *s, int per, double phase)
 {
+    if (s->p.k > dt_aero_k_resolved(s->p.cascade.mach))
+        dt_warn(s, "k = %g is above %.2g, where at M %g the chord resolution reaches its limit "
+                "(32 nodes a piece): the coefficients may be less accurate than 1e-4, which the "
+                "accuracy estimate cannot show (its refined resolution is capped too; help "
+                "physics)", s->p.k, dt_aero_k_resolved(s->p.cascade.mach), s->p.cascade.mach);
     if (s->p.format == DT_FORMAT_CSV)
         return;
     double e = NAN;
     if (dt_aero_accuracy(&s->p.cascade, per, s->p.k, phase, s->p.ea, &e) != DT_OK)
         e = NAN;
-    if (s->p.k > dt_aero_k_resolved(s->p.cascade.mach))
-        dt_warn(s, "k = %g is above %.2g, where at M %g the chord resolution reaches its limit "
-                "(32 nodes a piece): the coefficients may be less accurate than 1e-4, which the "
-                "estimate below cannot show (its refined resolution is capped too; help physics)", s->p.k, dt_aero_k_resolved(s->p.cascade.mach),
-                s->p.cascade.mach);
     dt_table_note(s, "Coefficients normalised by pi rho b^3 omega^2 (lift) and pi rho b^4 omega^2 "
                   "(moment) (help physics), EA at %g chord; estimated "
                   "relative accuracy %.0e (refined resolution at %s = %g deg; help method).",

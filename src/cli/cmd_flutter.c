@@ -261,6 +261,7 @@ int cmd_flutter(struct dt_session *s, int argc, char **argv)
     if (dt_session_flutter_problem(s, sdof, &p))
         return 1;
     dt_flutter_opts o;
+    dt_session_krange_warn(s);
     dt_session_flutter_opts(s, &o);
     dt_progress pc;
     dt_progress_start(&pc, s, "flutter", 0, NULL);
@@ -472,6 +473,7 @@ int cmd_sweep(struct dt_session *s, int argc, char **argv)
     if (dt_session_flutter_problem(s, 0, &p))
         return 1;
     dt_flutter_opts o;
+    dt_session_krange_warn(s);
     dt_session_flutter_opts(s, &o);
     ratio_row *rows = malloc(sizeof *rows * (size_t)n);
     if (!rows)
@@ -997,6 +999,7 @@ int cmd_compare(struct dt_session *s, int argc, char **argv)
         return 1;
     }
     dt_flutter_opts o;
+    dt_session_krange_warn(s);
     dt_session_flutter_opts(s, &o);
     ratio_row *rows = malloc(sizeof *rows * (size_t)n);
     if (!rows) {

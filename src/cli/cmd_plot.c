@@ -479,6 +479,7 @@ static int sweep_rotor(struct dt_session *s, double eps, int n, const double *ra
         rc = dt_error(s, "out of memory");
     if (!rc) {
         dt_flutter_opts o;
+        dt_session_krange_warn(s);
         dt_session_flutter_opts(s, &o);
         dt_flutter_hooks h = dt_progress_hooks(pl);
         dt_status st = dt_flutter_sweep_ratio(&p, &o, &h, n, ratio, rows, NULL);

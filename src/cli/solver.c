@@ -175,15 +175,19 @@ int dt_session_flutter_problem(struct dt_session *s, int sdof, dt_flutter_proble
         return dt_error(s, "a detuned rotor needs an even number of blades (blades = %d)",
                         s->p.cascade.blades);
     p->per = detuned ? 2 : 1;
+    char msg[300];
+    if (dt_flutter_check(p, NULL, msg, sizeof msg) != DT_OK)
+        return dt_error(s, "%s", msg);
+    return 0;
+}
+
+void dt_session_krange_warn(struct dt_session *s)
+{
     double kres = dt_aero_k_resolved(s->p.cascade.mach);
     if (s->p.krange[1] > kres)
         dt_warn(s, "krange reaches k = %g, above %.2g, where at M %g the chord resolution "
                 "reaches its limit: the loads there may be less accurate than 1e-4 (help physics)",
                 s->p.krange[1], kres, s->p.cascade.mach);
-    char msg[300];
-    if (dt_flutter_check(p, NULL, msg, sizeof msg) != DT_OK)
-        return dt_error(s, "%s", msg);
-    return 0;
 }
 
 void dt_session_flutter_opts(const struct dt_session *s, dt_flutter_opts *o)

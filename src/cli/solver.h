@@ -29,6 +29,10 @@ int dt_session_provider(struct dt_session *s, dt_loads_fn *fn, void **ctx);
  * the SDOF switch.  Returns 0, or 1 after reporting the error. */
 int dt_session_flutter_problem(struct dt_session *s, int sdof, dt_flutter_problem *p);
 
+/* Warn when krange reaches above dt_aero_k_resolved (the chord order's cap at
+ * low Mach numbers): the searching commands call it. */
+void dt_session_krange_warn(struct dt_session *s);
+
 /* Search options from krange and resband (the rest at the core's defaults). */
 void dt_session_flutter_opts(const struct dt_session *s, dt_flutter_opts *o);
 
