@@ -54,14 +54,14 @@ typedef struct {
     double b;
     double theta[2];        /* far-field phase per unit nu, for H1 (+) and H2 (-) */
     int nu;                 /* Chebyshev points in chord separation u */
-    double u[MAXU], ubary[MAXU];
+    double u[MAXU];
     double *dct;            /* [nu][nu]: cos(j th_l), the points' cosine transform */
     double complex *coef[2];   /* [nu][nterms] expansion coefficients in 1/nu */
     int nterms;             /* terms of that expansion (tail_terms, more near the cone) */
     double hmax;            /* panel length for integrals of the far kernel along the chord */
     dt_upwash_tail ut;      /* the far images' LE upwash at the source LE, prepared per k */
-    double *lw;             /* [inner(r)][nodes(s)][nu]: w_j l_l(t_k - x_j), so that the far
-                               block's kernel is a sum over l with no division per phase */
+    double *lw;             /* [inner(r)][nodes(s)][nu]: w_j T_m(t_k - x_j), so that the far
+                               block is a sum over m with no division per phase */
 } pair_op;
 
 typedef struct {
@@ -91,11 +91,20 @@ typedef struct {
                                block's weights are prepared (pair_op.lw) */
 } kstate;
 
+/* Scratch kept from one k to the next: the far weights (pair_op.lw) of a
+ * detuned k take a megabyte, and fresh pages for each k cost more in page
+ * faults than filling them. */
+typedef struct {
+    double *buf;
+    size_t cap;             /* doubles */
+} scratch;
+
 struct dt_aero {
     dt_cascade cas;
     dt_cascade_derived d;
     dt_aero_resolution res;
     kstate st[MAXPER];
+    scratch lw[MAXPER][MAXPER][MAXPER];   /* [per - 1][r][q] */
 };
 
 dt_aero_resolution dt_aero_default_resolution(void)
@@ -127,8 +136,7 @@ static void kstate_free(kstate *s)
             free(p->coef[0]);
             free(p->coef[1]);
             dt_upwash_tail_free(&p->ut);
-            free(p->lw);
-            free(p->dct);
+            free(p->dct);   /* p->lw lives in dt_aero.lw */
         }
     }
     free(s->M);
@@ -167,6 +175,8 @@ void dt_aero_free(dt_aero *a)
         return;
     for (int i = 0; i < MAXPER; i++)
         kstate_free(&a->st[i]);
+    for (size_t i = 0; i < sizeof a->lw / sizeof a->lw[0][0][0]; i++)
+        free((&a->lw[0][0][0])[i].buf);
     free(a);
 }
 
@@ -582,7 +592,6 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
     for (int l = 0; l < nu; l++) {
         double th = M_PI * (l + 0.5) / nu;
         p->u[l] = cos(th);
-        p->ubary[l] = (l % 2 ? -1.0 : 1.0) * sin(th);
     }
     if (!(p->dct = malloc(sizeof(double) * nu * nu)))
         return -1;
@@ -746,41 +755,41 @@ static dt_status tail_kernel(const dt_aero *a, const kstate *s, pair_op *p, doub
     return DT_OK;
 }
 
-/* The barycentric Lagrange weights l_l(u) of the Chebyshev points (sum 1). */
-static void cheb_weights(const pair_op *p, double u, double *wl)
-{
-    double den = 0;
-    for (int l = 0; l < p->nu; l++) {
-        double d = u - p->u[l];
-        if (fabs(d) < 1e-14) {
-            for (int m = 0; m < p->nu; m++)
-                wl[m] = m == l;
-            return;
-        }
-        wl[l] = p->ubary[l] / d;
-        den += wl[l];
-    }
-    for (int l = 0; l < p->nu; l++)
-        wl[l] /= den;
-}
-
-/* lw: the far block's interpolation weights at every (inner node, source node). */
-static int build_far_weights(kstate *s, int r, int q)
+/* lw: at every (inner node, source node) the Chebyshev polynomials of the
+ * separation times the source weight, w_j T_m(t_k - x_j), by their
+ * recurrence (no division), so that the far block at a phase is
+ * sum_m lw[m] Tc[m] with Tc the coefficients of the lattice sum (cheb_coefs). */
+static int build_far_weights(dt_aero *a, kstate *s, int r, int q)
 {
     pair_op *p = &s->pr[r][q];
     const dt_chord_grid *gi = &s->bl[r].ig, *gs = &s->bl[q].g;
-    p->lw = malloc(sizeof(double) * (size_t)gi->n * gs->n * p->nu);
-    if (!p->lw)
-        return -1;
+    scratch *sc = &a->lw[s->K - 1][r][q];
+    size_t need = (size_t)gi->n * gs->n * p->nu;
+    if (need > sc->cap) {
+        double *b = realloc(sc->buf, sizeof(double) * need);
+        if (!b)
+            return -1;
+        sc->buf = b;
+        sc->cap = need;
+    }
+    p->lw = sc->buf;
     for (int k = 0; k < gi->n; k++)
         for (int j = 0; j < gs->n; j++) {
-            double *wl = p->lw + ((size_t)k * gs->n + j) * p->nu;
-            cheb_weights(p, gi->x[k] - gs->x[j], wl);
-            for (int l = 0; l < p->nu; l++)
-                wl[l] *= gs->w[j];
+            double *tw = p->lw + ((size_t)k * gs->n + j) * p->nu, u = gi->x[k] - gs->x[j];
+            double tm = 1.0, t = u;
+            tw[0] = gs->w[j];
+            if (p->nu > 1)
+                tw[1] = gs->w[j] * u;
+            for (int m = 2; m < p->nu; m++) {
+                double tn = 2.0 * u * t - tm;
+                tm = t;
+                t = tn;
+                tw[m] = gs->w[j] * t;
+            }
         }
     return 0;
 }
+
 
 /* The Chebyshev coefficients of the interpolant through T at the points u_l
  * (first kind, so a cosine transform: c_j = (2/n) sum_l T_l cos(j th_l)), and
@@ -871,7 +880,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             cheb_coefs(p, T, Tc);
             /* A k that serves one phase interpolates T directly; one that
              * serves several (a rotor scan) prepares the weights once. */
-            if (!p->lw && s->nsolves > 0 && build_far_weights(s, r, q)) {
+            if (!p->lw && s->nsolves > 0 && build_far_weights(a, s, r, q)) {
                 free(Qs);
                 return DT_ENOMEM;
             }
@@ -880,7 +889,7 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 for (size_t t = 0; t < (size_t)ni * ns; t++, lw += p->nu) {
                     double complex acc = 0;
                     for (int l = 0; l < p->nu; l++)
-                        acc += lw[l] * T[l];
+                        acc += lw[l] * Tc[l];
                     Qs[t] = acc;
                 }
             } else {
