@@ -12,14 +12,14 @@ dt_cascade dt_cascade_b(void)
     return c;
 }
 
-static dt_status refuse(char *msg, unsigned long len, dt_status s, const char *text)
+static dt_status refuse(char *msg, size_t len, dt_status s, const char *text)
 {
     if (msg && len)
         snprintf(msg, len, "%s", text);
     return s;
 }
 
-dt_status dt_cascade_check(const dt_cascade *c, char *msg, unsigned long len)
+dt_status dt_cascade_check(const dt_cascade *c, char *msg, size_t len)
 {
     char buf[200];
     if (!(isfinite(c->mach) && c->mach > 1.0))

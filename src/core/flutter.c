@@ -63,7 +63,7 @@ void dt_flutter_opts_default(dt_flutter_opts *o)
     o->threads = 1;
 }
 
-static dt_status refuse(char *msg, unsigned long len, dt_status s, const char *text)
+static dt_status refuse(char *msg, size_t len, dt_status s, const char *text)
 {
     if (msg && len)
         snprintf(msg, len, "%s", text);
@@ -71,7 +71,7 @@ static dt_status refuse(char *msg, unsigned long len, dt_status s, const char *t
 }
 
 dt_status dt_flutter_check(const dt_flutter_problem *p, const dt_flutter_opts *o, char *msg,
-                           unsigned long len)
+                           size_t len)
 {
     dt_status st = dt_cascade_check(&p->cascade, msg, len);
     if (st != DT_OK)

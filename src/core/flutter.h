@@ -15,6 +15,8 @@
 #ifndef DT_FLUTTER_H
 #define DT_FLUTTER_H
 
+#include <stddef.h>
+
 #include <complex.h>
 
 #include "cascade.h"
@@ -129,7 +131,7 @@ void dt_flutter_opts_default(dt_flutter_opts *o);
  * per, provider.  Returns DT_OK, DT_EINVAL or DT_EGEOMETRY with a one-line
  * message in msg (may be NULL) naming the parameter. */
 dt_status dt_flutter_check(const dt_flutter_problem *p, const dt_flutter_opts *o, char *msg,
-                           unsigned long len);
+                           size_t len);
 
 /* Number of phases (N tuned, N/2 alternate) and of modes per phase
  * (2/4 coupled, 1/2 SDOF) of a problem. */

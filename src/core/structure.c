@@ -55,7 +55,7 @@
 
 enum { MAXN = 4 };
 
-static dt_status refuse(char *msg, unsigned long len, const char *text)
+static dt_status refuse(char *msg, size_t len, const char *text)
 {
     if (msg && len)
         snprintf(msg, len, "%s", text);
@@ -63,7 +63,7 @@ static dt_status refuse(char *msg, unsigned long len, const char *text)
 }
 
 static dt_status check_set(const dt_section *s, const char *who, char *msg,
-                           unsigned long len)
+                           size_t len)
 {
     char buf[200];
     const char *what = NULL;
@@ -93,12 +93,12 @@ static dt_status check_set(const dt_section *s, const char *who, char *msg,
     return refuse(msg, len, buf);
 }
 
-dt_status dt_section_check(const dt_section *s, char *msg, unsigned long len)
+dt_status dt_section_check(const dt_section *s, char *msg, size_t len)
 {
     return check_set(s, "", msg, len);
 }
 
-dt_status dt_structure_check(const dt_structure *s, char *msg, unsigned long len)
+dt_status dt_structure_check(const dt_structure *s, char *msg, size_t len)
 {
     dt_status st = check_set(&s->set[DT_SET_E], "even blades: ", msg, len);
     if (st == DT_OK)

@@ -13,6 +13,8 @@
 #ifndef DT_STRUCTURE_H
 #define DT_STRUCTURE_H
 
+#include <stddef.h>
+
 #include <complex.h>
 
 #include "loads.h"
@@ -56,10 +58,10 @@ typedef struct {
 /* Check one section.  Returns DT_OK or DT_EINVAL; when msg is not NULL a
  * one-line English explanation naming the parameter and its allowed range is
  * written to it (at most len bytes, always terminated). */
-dt_status dt_section_check(const dt_section *s, char *msg, unsigned long len);
+dt_status dt_section_check(const dt_section *s, char *msg, size_t len);
 
 /* Check both sets (the message names the set).  Returns DT_OK or DT_EINVAL. */
-dt_status dt_structure_check(const dt_structure *s, char *msg, unsigned long len);
+dt_status dt_structure_check(const dt_structure *s, char *msg, size_t len);
 
 /* A structure with both sets equal to *s (no structural detuning). */
 dt_structure dt_structure_uniform(const dt_section *s);
