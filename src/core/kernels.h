@@ -24,10 +24,11 @@ typedef struct {
 
 void dt_kg_init(dt_kg *g, double mach, double k);
 
-/* e^{it} for real t: cexp's general complex path costs twice a sincos. */
+/* e^{it} for real t: cexp's general complex path costs twice a sincos.
+ * (Not CMPLX: glibc's complex.h defines it for GCC only, not for clang.) */
 static inline double complex dt_cis(double t)
 {
-    return CMPLX(cos(t), sin(t));
+    return cos(t) + I * sin(t);
 }
 
 /* Each kernel is e^{-i delta s} times a real amplitude (the _amp functions);
