@@ -21,6 +21,8 @@ libdetunecore_la_SOURCES = \
 	lerch.c \
 	upwash.h \
 	upwash.c \
+	arena.h \
+	arena.c \
 	aero.h \
 	aero.c \
 	provider.h \

@@ -22,6 +22,7 @@
  * nu = -dc / P, F fitted by a polynomial in 1/nu, and the Lerch transcendent. */
 #include "aero.h"
 
+#include "arena.h"
 #include "chordgrid.h"
 #include "kernels.h"
 #include "lerch.h"
@@ -31,6 +32,7 @@
 #include <gsl/gsl_errno.h>
 #include <lapacke.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -89,22 +91,15 @@ typedef struct {
     int solved;
     int nsolves;            /* phases solved at this k: from the second on, the far
                                block's weights are prepared (pair_op.lw) */
+    double complex *work;   /* a pair's summed regular part at one phase (largest ni x ns) */
+    dt_arena mem;           /* every array above, kept from one k to the next (arena.h) */
 } kstate;
-
-/* Scratch kept from one k to the next: the far weights (pair_op.lw) of a
- * detuned k take a megabyte, and fresh pages for each k cost more in page
- * faults than filling them. */
-typedef struct {
-    double *buf;
-    size_t cap;             /* doubles */
-} scratch;
 
 struct dt_aero {
     dt_cascade cas;
     dt_cascade_derived d;
     dt_aero_resolution res;
     kstate st[MAXPER];
-    scratch lw[MAXPER][MAXPER][MAXPER];   /* [per - 1][r][q] */
 };
 
 dt_aero_resolution dt_aero_default_resolution(void)
@@ -113,36 +108,27 @@ dt_aero_resolution dt_aero_default_resolution(void)
     return r;
 }
 
-static void kstate_free(kstate *s)
+/* Forget the k: the arrays go back to the arena, which stays. */
+static void kstate_clear(kstate *s)
 {
     for (int r = 0; r < s->K; r++) {
-        blade_op *b = &s->bl[r];
-        dt_grid_free(&b->g);
-        dt_grid_free(&b->ig);
-        free(b->W);
-        free(b->k0);
-        free(b->eg);
-        free(b->eig);
-        free(b->fiso[0]);
-        free(b->fiso[1]);
-        for (int q = 0; q < s->K; q++) {
-            pair_op *p = &s->pr[r][q];
-            for (int i = 0; i < p->nnear; i++) {
-                free(p->near[i].Q);
-                free(p->near[i].A);
-                free(p->near[i].C);
-            }
-            free(p->near);
-            free(p->coef[0]);
-            free(p->coef[1]);
-            dt_upwash_tail_free(&p->ut);
-            free(p->dct);   /* p->lw lives in dt_aero.lw */
-        }
+        dt_grid_free(&s->bl[r].g);
+        dt_grid_free(&s->bl[r].ig);
+        for (int q = 0; q < s->K; q++)
+            dt_upwash_tail_free(&s->pr[r][q].ut);
     }
-    free(s->M);
-    free(s->X);
-    free(s->ipiv);
+    dt_arena mem = s->mem;
+    dt_arena_reset(&mem);
     memset(s, 0, sizeof *s);
+    s->mem = mem;
+}
+
+/* n elements of `size` bytes from the k's arena, zeroed (NULL when exhausted). */
+static void *kalloc(kstate *s, size_t n, size_t size)
+{
+    if (size != 0 && n > SIZE_MAX / size)
+        return NULL;
+    return dt_arena_alloc(&s->mem, n * size);
 }
 
 dt_status dt_aero_new(const dt_cascade *c, const dt_aero_resolution *res, dt_aero **out)
@@ -173,10 +159,10 @@ void dt_aero_free(dt_aero *a)
 {
     if (!a)
         return;
-    for (int i = 0; i < MAXPER; i++)
-        kstate_free(&a->st[i]);
-    for (size_t i = 0; i < sizeof a->lw / sizeof a->lw[0][0][0]; i++)
-        free((&a->lw[0][0][0])[i].buf);
+    for (int i = 0; i < MAXPER; i++) {
+        kstate_clear(&a->st[i]);
+        dt_arena_free(&a->st[i].mem);
+    }
     free(a);
 }
 
@@ -339,9 +325,9 @@ static double kernel_amp(const dt_kg *kg, kernel_kind kind, double Y, double s)
 }
 
 /* e^{i delta x} at the nodes of a grid: the source half of every kernel phase. */
-static double complex *node_phases(const dt_chord_grid *g, double delta)
+static double complex *node_phases(kstate *s, const dt_chord_grid *g, double delta)
 {
-    double complex *e = malloc(sizeof *e * (g->n > 0 ? g->n : 1));
+    double complex *e = kalloc(s, g->n > 0 ? g->n : 1, sizeof *e);
     for (int i = 0; e && i < g->n; i++)
         e[i] = dt_cis(delta * g->x[i]);
     return e;
@@ -387,7 +373,7 @@ static dt_status near_images(const dt_aero *a, kstate *s, int r, int q, pair_op 
     p->N0 = -mfar;
     p->b = -p->c0 / P;
     p->nnear = 0;
-    p->near = calloc(MAXNEAR, sizeof *p->near);
+    p->near = kalloc(s, MAXNEAR, sizeof *p->near);
     if (!p->near)
         return DT_ENOMEM;
     for (int m = mhi; m > mfar; m--) {
@@ -442,7 +428,7 @@ static int build_w(kstate *s, int r)
 {
     blade_op *b = &s->bl[r];
     int n = b->g.n, ni = b->ig.n;
-    b->W = calloc((size_t)n * ni, sizeof *b->W);
+    b->W = kalloc(s, (size_t)n * ni, sizeof *b->W);
     if (!b->W)
         return -1;
     for (int i = 0; i < n; i++) {
@@ -472,7 +458,7 @@ static int build_upwash_row(kstate *s, int q, image_op *im)
     const dt_kg *kg = &s->kg;
     qpoint qp[g->n];
     double complex v[g->n];
-    im->C = calloc((size_t)g->n, sizeof *im->C);
+    im->C = kalloc(s, g->n, sizeof *im->C);
     if (!im->C)
         return -1;
     double hmax = 2.5 / (kg->mu + kg->delta + kg->k);
@@ -499,7 +485,7 @@ static int build_image_ops(kstate *s, int r, int q)
     int ns = bs->g.n;
     for (int i = 0; i < p->nnear; i++) {
         image_op *im = &p->near[i];
-        im->Q = calloc((size_t)bt->ig.n * ns, sizeof *im->Q);
+        im->Q = kalloc(s, (size_t)bt->ig.n * ns, sizeof *im->Q);
         if (!im->Q)
             return -1;
         for (int k = 0; k < bt->ig.n; k++) {
@@ -508,7 +494,7 @@ static int build_image_ops(kstate *s, int r, int q)
                            1.0, im->Q + (size_t)k * ns);
         }
         if (im->sigma > -1.0 && im->sigma < 1.0) {
-            im->A = calloc((size_t)bt->g.n * ns, sizeof *im->A);
+            im->A = kalloc(s, (size_t)bt->g.n * ns, sizeof *im->A);
             if (!im->A)
                 return -1;
             double complex e = dt_cis(-s->kg.delta * im->Y);
@@ -593,7 +579,7 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
         double th = M_PI * (l + 0.5) / nu;
         p->u[l] = cos(th);
     }
-    if (!(p->dct = malloc(sizeof(double) * nu * nu)))
+    if (!(p->dct = kalloc(s, (size_t)nu * nu, sizeof(double))))
         return -1;
     for (int j = 0; j < nu; j++)
         for (int l = 0; l < nu; l++)
@@ -619,7 +605,7 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
     for (int i = 0; i < nt; i++)
         tau[i] = 0.5 * (1.0 + cos(M_PI * (i + 0.5) / nt));
     for (int sgn = 0; sgn < 2; sgn++) {
-        p->coef[sgn] = malloc(sizeof(double complex) * nu * nt);
+        p->coef[sgn] = kalloc(s, (size_t)nu * nt, sizeof(double complex));
         if (!p->coef[sgn])
             return -1;
     }
@@ -649,7 +635,7 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
 
 static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
 {
-    kstate_free(s);
+    kstate_clear(s);
     dt_status st;
     s->K = K;
     s->k = k;
@@ -680,17 +666,18 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
             goto fail;
         }
         blade_op *b = &s->bl[r];
-        if (!(b->eg = node_phases(&b->g, s->kg.delta)) || !(b->eig = node_phases(&b->ig, s->kg.delta)))
+        if (!(b->eg = node_phases(s, &b->g, s->kg.delta)) ||
+            !(b->eig = node_phases(s, &b->ig, s->kg.delta)))
             goto fail;
         if (build_w(s, r))
             goto fail;
-        b->k0 = malloc(sizeof(double complex) * b->g.n);
+        b->k0 = kalloc(s, b->g.n, sizeof(double complex));
         if (!b->k0)
             goto fail;
         for (int i = 0; i < b->g.n; i++)
             b->k0[i] = dt_kernel_k0(&s->kg, b->g.x[i]);
         for (int j = 0; j < 2; j++)
-            if (!(b->fiso[j] = malloc(sizeof(double complex) * b->g.n)))
+            if (!(b->fiso[j] = kalloc(s, b->g.n, sizeof(double complex))))
                 goto fail;
         dt_plate_pressure(a->cas.mach, k, b->g.n, b->g.x, b->fiso[0], b->fiso[1]);
     }
@@ -702,15 +689,21 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
     for (int r = 0; r < K; r++)
         s->off[r + 1] = s->off[r] + s->bl[r].g.n;
     s->ntot = s->off[K];
-    s->M = malloc(sizeof(double complex) * s->ntot * s->ntot);
-    s->X = malloc(sizeof(double complex) * s->ntot * 2 * K);
-    s->ipiv = malloc(sizeof(lapack_int) * s->ntot);
-    if (!s->M || !s->X || !s->ipiv)
+    s->M = kalloc(s, (size_t)s->ntot * s->ntot, sizeof(double complex));
+    s->X = kalloc(s, (size_t)s->ntot * 2 * K, sizeof(double complex));
+    s->ipiv = kalloc(s, s->ntot, sizeof(lapack_int));
+    size_t nwork = 1;
+    for (int r = 0; r < K; r++)
+        for (int q = 0; q < K; q++)
+            if ((size_t)s->bl[r].ig.n * s->bl[q].g.n > nwork)
+                nwork = (size_t)s->bl[r].ig.n * s->bl[q].g.n;
+    s->work = kalloc(s, nwork, sizeof *s->work);
+    if (!s->M || !s->X || !s->ipiv || !s->work)
         goto fail;
     s->valid = 1;
     return DT_OK;
 fail:   /* st: DT_ERESOLUTION for a fixed limit, DT_ENOMEM for an allocation */
-    kstate_free(s);
+    kstate_clear(s);
     return st;
 }
 
@@ -759,20 +752,13 @@ static dt_status tail_kernel(const dt_aero *a, const kstate *s, pair_op *p, doub
  * separation times the source weight, w_j T_m(t_k - x_j), by their
  * recurrence (no division), so that the far block at a phase is
  * sum_m lw[m] Tc[m] with Tc the coefficients of the lattice sum (cheb_coefs). */
-static int build_far_weights(dt_aero *a, kstate *s, int r, int q)
+static int build_far_weights(kstate *s, int r, int q)
 {
     pair_op *p = &s->pr[r][q];
     const dt_chord_grid *gi = &s->bl[r].ig, *gs = &s->bl[q].g;
-    scratch *sc = &a->lw[s->K - 1][r][q];
-    size_t need = (size_t)gi->n * gs->n * p->nu;
-    if (need > sc->cap) {
-        double *b = realloc(sc->buf, sizeof(double) * need);
-        if (!b)
-            return -1;
-        sc->buf = b;
-        sc->cap = need;
-    }
-    p->lw = sc->buf;
+    p->lw = kalloc(s, (size_t)gi->n * gs->n, sizeof(double) * p->nu);
+    if (!p->lw)
+        return -1;
     for (int k = 0; k < gi->n; k++)
         for (int j = 0; j < gs->n; j++) {
             double *tw = p->lw + ((size_t)k * gs->n + j) * p->nu, u = gi->x[k] - gs->x[j];
@@ -867,23 +853,15 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             pair_op *p = &s->pr[r][q];
             const blade_op *bs = &s->bl[q];
             int ns = bs->g.n;
-            double complex *Qs = calloc((size_t)ni * ns, sizeof *Qs);
-            double complex T[MAXU], Tc[MAXU];
-            if (!Qs)
-                return DT_ENOMEM;
-            double complex cf0;
+            double complex *Qs = s->work, T[MAXU], Tc[MAXU], cf0;
             dt_status st = tail_kernel(a, s, p, phase, T, &cf0);
-            if (st != DT_OK) {
-                free(Qs);
+            if (st != DT_OK)
                 return st;
-            }
             cheb_coefs(p, T, Tc);
             /* A k that serves one phase interpolates T directly; one that
              * serves several (a rotor scan) prepares the weights once. */
-            if (!p->lw && s->nsolves > 0 && build_far_weights(a, s, r, q)) {
-                free(Qs);
+            if (!p->lw && s->nsolves > 0 && build_far_weights(s, r, q))
                 return DT_ENOMEM;
-            }
             if (p->lw) {
                 const double *lw = p->lw;
                 for (size_t t = 0; t < (size_t)ni * ns; t++, lw += p->nu) {
@@ -936,7 +914,6 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 for (int j = 0; j < ns; j++)
                     blk[(size_t)row * N + j] += k0 * cvec[j];
             }
-            free(Qs);
         }
     }
     /* right-hand sides: column (set, basis) = isolated response on the moving set */

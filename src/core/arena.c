@@ -1,0 +1,68 @@
+/* arena.c — the bump allocator of arena.h. */
+#include "arena.h"
+
+#include <stdalign.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct dt_arena_chunk {
+    dt_arena_chunk *next;
+    alignas(max_align_t) unsigned char data[];
+};
+
+static const size_t ALIGN = alignof(max_align_t);
+
+void *dt_arena_alloc(dt_arena *a, size_t bytes)
+{
+    if (bytes > SIZE_MAX - ALIGN)
+        return NULL;
+    size_t need = (bytes + ALIGN - 1) / ALIGN * ALIGN;
+    if (need == 0)
+        need = ALIGN;
+    if (a->base && need <= a->cap - a->used) {
+        void *p = a->base + a->used;
+        a->used += need;
+        memset(p, 0, bytes);
+        return p;
+    }
+    if (need > SIZE_MAX - sizeof(dt_arena_chunk))
+        return NULL;
+    dt_arena_chunk *c = calloc(1, sizeof *c + need);
+    if (!c)
+        return NULL;
+    c->next = a->more;
+    a->more = c;
+    a->more_bytes += need;
+    return c->data;
+}
+
+void dt_arena_reset(dt_arena *a)
+{
+    size_t total = a->used + a->more_bytes;
+    while (a->more) {
+        dt_arena_chunk *n = a->more->next;
+        free(a->more);
+        a->more = n;
+    }
+    a->more_bytes = 0;
+    a->used = 0;
+    if (total > a->cap || a->cap > DT_ARENA_KEEP) {   /* grow to fit in one, or let go */
+        free(a->base);
+        a->base = NULL;
+        a->cap = 0;
+        if (total <= DT_ARENA_KEEP) {
+            size_t cap = total + total / 4;
+            if ((a->base = malloc(cap)))
+                a->cap = cap;
+        }
+    }
+}
+
+void dt_arena_free(dt_arena *a)
+{
+    dt_arena_reset(a);
+    free(a->base);
+    a->base = NULL;
+    a->cap = 0;
+}
