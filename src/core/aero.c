@@ -40,6 +40,13 @@
 
 enum { MAXPER = 2, MAXTAIL = 16, MAXU = 96, MAXNEAR = 256 };
 
+/* Memory a k may keep for what only saves time: the near images' operators
+ * (beyond it they are made again at each phase, about a third more time:
+ * at solidity 5, M 1.02, stagger 80 ten images took 6 GB at k 1) and the
+ * far block's prepared weights (pair_op.lw; beyond it each phase
+ * interpolates directly: they would take 28 GB there at k 8). */
+static const double STREAM_BYTES = 256e6, FAR_WEIGHT_BYTES = 64e6;
+
 typedef struct {
     int m;                  /* period index: phase factor e^{i m phase} */
     double dc, sx, Y, sigma;
@@ -73,6 +80,8 @@ typedef struct {
     double complex *k0;     /* K0(x_i) at the collocation nodes: carries the LE upwash */
     double complex *eg, *eig;   /* e^{i delta x} at the nodes of g and of ig */
     double complex *fiso[2];
+    int stream;             /* the image operators would take more than STREAM_BYTES:
+                               not kept, made again at each phase */
 } blade_op;
 
 typedef struct {
@@ -420,6 +429,13 @@ static dt_status build_inner_grid(const dt_aero *a, kstate *s, int r)
     }
     dt_status st = dt_grid_build(&s->bl[r].ig, pts, n, 1e-9, order_at(a->res.inner_order, &s->kg));
     free(pts);
+    if (st == DT_OK) {
+        double bytes = 0;
+        for (int q = 0; q < s->K; q++)
+            bytes += s->pr[r][q].nnear * (double)(s->bl[r].ig.n + g->n) * s->bl[q].g.n *
+                     sizeof(double complex);
+        s->bl[r].stream = bytes > STREAM_BYTES;
+    }
     return st;
 }
 
@@ -478,6 +494,33 @@ static int build_upwash_row(kstate *s, int q, image_op *im)
     return 0;
 }
 
+/* The image's regular part q at the nodes t_k of the inner grid, added to Q
+ * times scale: Q[k][j] += scale * (weight of dp_j in q(t_k)). */
+static void add_image_q(const kstate *s, const blade_op *bt, const blade_op *bs,
+                        const image_op *im, double complex scale, double complex *Q)
+{
+    int ns = bs->g.n;
+    for (int k = 0; k < bt->ig.n; k++) {
+        double t = bt->ig.x[k];
+        add_kernel_row(&bs->g, bs->eg, 0.0, t - im->sigma, &s->kg, KERNEL_R, im->Y, t - im->sx,
+                       scale, Q + (size_t)k * ns);
+    }
+}
+
+/* The image's Mach-line part, added to the rows of A (stride ld) times scale. */
+static void add_image_a(const kstate *s, const blade_op *bt, const blade_op *bs,
+                        const image_op *im, double complex scale, double complex *A, int ld)
+{
+    double complex e = scale * dt_cis(-s->kg.delta * im->Y);
+    for (int k = 0; k < bt->g.n; k++) {
+        double x = bt->g.x[k];
+        double complex *row = A + (size_t)k * ld;
+        add_point_row(&bs->g, x - im->sigma, e, row);
+        add_kernel_row(&bs->g, bs->eg, -im->sigma, x - im->sigma, &s->kg, KERNEL_B, im->Y,
+                       x - im->sigma, e, row);
+    }
+}
+
 static int build_image_ops(kstate *s, int r, int q)
 {
     pair_op *p = &s->pr[r][q];
@@ -485,25 +528,14 @@ static int build_image_ops(kstate *s, int r, int q)
     int ns = bs->g.n;
     for (int i = 0; i < p->nnear; i++) {
         image_op *im = &p->near[i];
-        im->Q = kalloc(s, (size_t)bt->ig.n * ns, sizeof *im->Q);
-        if (!im->Q)
-            return -1;
-        for (int k = 0; k < bt->ig.n; k++) {
-            double t = bt->ig.x[k];
-            add_kernel_row(&bs->g, bs->eg, 0.0, t - im->sigma, &s->kg, KERNEL_R, im->Y, t - im->sx,
-                           1.0, im->Q + (size_t)k * ns);
-        }
-        if (im->sigma > -1.0 && im->sigma < 1.0) {
-            im->A = kalloc(s, (size_t)bt->g.n * ns, sizeof *im->A);
-            if (!im->A)
+        if (!bt->stream) {
+            if (!(im->Q = kalloc(s, (size_t)bt->ig.n * ns, sizeof *im->Q)))
                 return -1;
-            double complex e = dt_cis(-s->kg.delta * im->Y);
-            for (int k = 0; k < bt->g.n; k++) {
-                double x = bt->g.x[k];
-                double complex *row = im->A + (size_t)k * ns;
-                add_point_row(&bs->g, x - im->sigma, e, row);
-                add_kernel_row(&bs->g, bs->eg, -im->sigma, x - im->sigma, &s->kg, KERNEL_B, im->Y,
-                               x - im->sigma, e, row);
+            add_image_q(s, bt, bs, im, 1.0, im->Q);
+            if (im->sigma > -1.0 && im->sigma < 1.0) {
+                if (!(im->A = kalloc(s, (size_t)bt->g.n * ns, sizeof *im->A)))
+                    return -1;
+                add_image_a(s, bt, bs, im, 1.0, im->A, ns);
             }
         }
         if (im->dc < 0.0 && build_upwash_row(s, q, im))
@@ -859,8 +891,11 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 return st;
             cheb_coefs(p, T, Tc);
             /* A k that serves one phase interpolates T directly; one that
-             * serves several (a rotor scan) prepares the weights once. */
-            if (!p->lw && s->nsolves > 0 && build_far_weights(s, r, q))
+             * serves several (a rotor scan) prepares the weights once, if
+             * they fit in FAR_WEIGHT_BYTES. */
+            if (!p->lw && s->nsolves > 0 &&
+                (double)ni * ns * p->nu * sizeof(double) <= FAR_WEIGHT_BYTES &&
+                build_far_weights(s, r, q))
                 return DT_ENOMEM;
             if (p->lw) {
                 const double *lw = p->lw;
@@ -879,6 +914,10 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             for (int i = 0; i < p->nnear; i++) {
                 const image_op *im = &p->near[i];
                 double complex e = dt_cis(im->m * phase);
+                if (bt->stream) {
+                    add_image_q(s, bt, bs, im, e, Qs);
+                    continue;
+                }
                 for (size_t t = 0; t < (size_t)ni * ns; t++)
                     Qs[t] += e * im->Q[t];
             }
@@ -898,9 +937,11 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             }
             for (int i = 0; i < p->nnear; i++) {
                 const image_op *im = &p->near[i];
+                double complex e = dt_cis(im->m * phase);
+                if (bt->stream && im->sigma > -1.0 && im->sigma < 1.0)
+                    add_image_a(s, bt, bs, im, e, blk, N);
                 if (!im->A)
                     continue;
-                double complex e = dt_cis(im->m * phase);
                 for (int row = 0; row < nt; row++)
                     for (int j = 0; j < ns; j++)
                         blk[(size_t)row * N + j] += e * im->A[(size_t)row * ns + j];
