@@ -1,7 +1,8 @@
 /* bench_aero.c — speed of the exact cascade aerodynamics against the targets
- * of physics.md §5, for Verdon's Cascade B at k = 1:
- *   - one tuned set (l_hh, l_ha, l_ah, l_aa) at one (k, beta): <= 0.25 ms
- *   - one detuned set (16 influence coefficients) at one (k, Phi): <= 1 ms
+ * of the speed issue (they replace physics.md §5's), Cascade B at k = 1:
+ *   - one tuned set (l_hh, l_ha, l_ah, l_aa), a (k, beta) never seen: <= 0.30 ms;
+ *     within a rotor scan (k set up): <= 0.10 ms
+ *   - one detuned set (16 influence coefficients), cold: <= 1 ms; warm: <= 0.4 ms
  *   - every phase of a 12-blade rotor at one k.
  * "cold" measurements change k on every call, so the work that depends only on
  * k (kernel matrices, far-field fits) is redone each time; "warm" ones change
@@ -134,12 +135,12 @@ int main(void)
     double tc = measure(a, tuned_set, 1, BATCH), tw = measure(a, tuned_set, 0, BATCH);
     double dc = measure(ad, detuned_set, 1, BATCH), dw = measure(ad, detuned_set, 0, BATCH);
     double rt = measure(a, rotor_tuned, 1, 10), rd = measure(ad, rotor_detuned, 1, 10);
-    printf("tuned set, one (k, beta), cold k:      %8.3f ms   (unknowns %d)\n", 1e3 * tc,
-           dt_aero_unknowns(a, 1));
-    printf("tuned set, one (k, beta), warm k:      %8.3f ms   target 0.25 ms\n", 1e3 * tw);
-    printf("detuned set, one (k, Phi), cold k:     %8.3f ms   (unknowns %d)\n", 1e3 * dc,
-           dt_aero_unknowns(ad, 2));
-    printf("detuned set, one (k, Phi), warm k:     %8.3f ms   target 1 ms\n", 1e3 * dw);
+    printf("tuned set, one (k, beta), cold k:      %8.3f ms   target 0.30 ms (unknowns %d)\n",
+           1e3 * tc, dt_aero_unknowns(a, 1));
+    printf("tuned set, one (k, beta), warm k:      %8.3f ms   target 0.10 ms\n", 1e3 * tw);
+    printf("detuned set, one (k, Phi), cold k:     %8.3f ms   target 1 ms (unknowns %d)\n",
+           1e3 * dc, dt_aero_unknowns(ad, 2));
+    printf("detuned set, one (k, Phi), warm k:     %8.3f ms   target 0.4 ms\n", 1e3 * dw);
     printf("12-blade tuned rotor, 12 phases, one k: %7.3f ms   (%.3f ms per set)\n", 1e3 * rt,
            1e3 * rt / 12);
     printf("12-blade detuned rotor, 6 phases, one k:%7.3f ms   (%.3f ms per set)\n", 1e3 * rd,

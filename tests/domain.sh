@@ -18,11 +18,12 @@
 # Solidity 5 where the solver's work peaks — M cos(stagger) 0.97 (many
 # blades' waves reach a chord) and M 1.02 at stagger 80 (a passage of height
 # B d = 0.007 chords: 70 reflections per chord) — costs 3 to 15 s a run at
-# k = 0.05 and minutes and gigabytes at k = 8 (help physics says why).  make
-# check runs k = 0.05 there (tuned at all three corners, detuning 0.1 at
-# M 3); the other runs are counted skips unless DETUNE_DOMAIN_FULL=1 (tuned
-# at k = 8 there took 45 s and 5 GB at M 3, 5 min and 10 GB at M 1.05;
-# with detuning, more).
+# k = 0.05 and minutes at k = 8 (help physics says why).  make check runs
+# k = 0.05 there (tuned at all three corners, detuning 0.1 at M 3); the
+# other runs are counted skips unless DETUNE_DOMAIN_FULL=1 (tuned at k = 8
+# at M 3: 99 s in 57 MB — 45 s and 5 GB before the image operators over
+# 256 MB were made per phase instead of kept; at M 1.02 and k 1, 10 min in
+# 1.6 GB; with detuning, more).
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 cd "$SCRATCH" || exit 1
 
@@ -74,7 +75,7 @@ point() {   # the commands that set one grid point
 while read -r M X S K; do
     where="M $M, stagger $X, solidity $S, k $K"
     todo=$(runs "$M" "$X" "$S" "$K")
-    why="3 s to minutes and 5 GB or more a run (DETUNE_DOMAIN_FULL=1 runs it)"
+    why="minutes a run (DETUNE_DOMAIN_FULL=1 runs it)"
     if [[ " $todo " == *" tuned "* ]]; then
         run -q -e "$(point "$M" "$X" "$S" "$K"); aero"
         bad=$(finite_table 4 9)
