@@ -188,6 +188,12 @@ static void test_live(void)
 {
     session S;
     start(&S);
+    /* Only worker 0 polls the interrupt below, so with two threads a loaded
+     * machine could let worker 1 finish the search before worker 0 has polled
+     * 300 times: one thread makes the count of polls the search's own. */
+    char one[2][DT_STEP_WORDLEN] = { "threads", "1" };
+    ok(set_words(&S.s, 2, one) == 0 && S.s.p.threads == 1,
+       "set threads 1, for an interrupt that lands at the same point on any machine");
     dt_live L;
     dt_live_init(&L);
     ok(dt_live_update(&L, &S.s) == 0 && L.valid && L.nphases == 12 && L.nmodes == 2 && L.per == 1,
@@ -259,7 +265,7 @@ static void test_live(void)
 
 int main(void)
 {
-    tap_plan(34);    /* every test below, fixed: one that drops out fails the plan */
+    tap_plan(35);    /* every test below, fixed: one that drops out fails the plan */
     gsl_set_error_handler_off();
     test_chart();
     test_steps();
