@@ -111,9 +111,14 @@ struct dt_aero {
     kstate st[MAXPER];
 };
 
+/* The inner order is 5: the regular part q and K0 are smooth on the inner
+ * grid's pieces (it is split at every kink), so 5 Gauss points a piece put
+ * its error (1e-6 of the largest coefficient at worst, against a converged
+ * inner quadrature, over Cascade B, M 1.15 and M 2 at k 0.3 to 5, tuned and
+ * detuned) below the collocation's; 7 cost 13 % more for 2e-9. */
 dt_aero_resolution dt_aero_default_resolution(void)
 {
-    dt_aero_resolution r = { 7, 7, 4.0, 10, 0 };
+    dt_aero_resolution r = { 7, 5, 4.0, 10, 0 };
     return r;
 }
 
