@@ -55,7 +55,7 @@ typedef struct {
     double complex *C;      /* nodes(s): LE upwash C_n = sum_j C[j] dp_j (blades below), or NULL */
 } image_op;
 
-typedef struct {
+typedef struct pair_op {
     double c0;              /* offset of set s's reference blade from r's */
     int nnear;
     image_op *near;
@@ -71,6 +71,10 @@ typedef struct {
     dt_upwash_tail ut;      /* the far images' LE upwash at the source LE, prepared per k */
     double *lw;             /* [inner(r)][nodes(s)][nu]: w_j T_m(t_k - x_j), so that the far
                                block is a sum over m with no division per phase */
+    const struct pair_op *twin;   /* an earlier pair with the same c0, or NULL: the far
+                               field (fit, lattice sums) depends only on c0, so a twin's
+                               serves (the detuned Re-Re and Ro-Ro pairs) */
+    double complex T[MAXU], cf0;  /* the lattice sums at the phase being assembled */
 } pair_op;
 
 typedef struct {
@@ -598,6 +602,21 @@ static void vandermonde_solve(const vandermonde_lu *f, const double complex *rhs
 static int build_tail(const dt_aero *a, kstate *s, int r, int q)
 {
     pair_op *p = &s->pr[r][q];
+    for (int r2 = 0; r2 <= r && !p->twin; r2++)
+        for (int q2 = 0; q2 < s->K && (r2 < r || q2 < q); q2++)
+            if (s->pr[r2][q2].c0 == p->c0 && !s->pr[r2][q2].twin) {
+                const pair_op *t = &s->pr[r2][q2];
+                p->twin = t;
+                memcpy(p->theta, t->theta, sizeof p->theta);
+                p->nu = t->nu;
+                memcpy(p->u, t->u, sizeof p->u);
+                p->dct = t->dct;
+                p->coef[0] = t->coef[0];
+                p->coef[1] = t->coef[1];
+                p->nterms = t->nterms;
+                p->hmax = t->hmax;
+                return 0;
+            }
     const dt_kg *g = &s->kg;
     double sn = sin(a->cas.stagger), cs = cos(a->cas.stagger), B = a->d.beta_m;
     double P = s->P;
@@ -891,7 +910,14 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
             const blade_op *bs = &s->bl[q];
             int ns = bs->g.n;
             double complex *Qs = s->work, T[MAXU], Tc[MAXU], cf0;
-            dt_status st = tail_kernel(a, s, p, phase, T, &cf0);
+            dt_status st = DT_OK;
+            if (p->twin) {   /* computed earlier in this phase's loop */
+                memcpy(T, p->twin->T, sizeof(double complex) * p->nu);
+                cf0 = p->twin->cf0;
+            } else if ((st = tail_kernel(a, s, p, phase, T, &cf0)) == DT_OK) {
+                memcpy(p->T, T, sizeof(double complex) * p->nu);
+                p->cf0 = cf0;
+            }
             if (st != DT_OK)
                 return st;
             cheb_coefs(p, T, Tc);
