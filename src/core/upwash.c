@@ -51,7 +51,14 @@ typedef struct {
     double a, mu, c, s;     /* a = k - delta; c, s = cosh, sinh of eta */
     int sign;
     double complex ray;     /* e^{i sign chi} */
+    double complex jray;    /* 2 sqrt(ray): J's constant factor */
 } path;
+
+static path make_path(double a, double mu, double c, double s, int sign, double chi)
+{
+    double complex ray = dt_cis(sign * chi);
+    return (path){ a, mu, c, s, sign, ray, 2.0 * csqrt(ray) };
+}
 
 static double complex path_gj(const path *p, double v)
 {
@@ -60,7 +67,7 @@ static double complex path_gj(const path *p, double v)
     double complex den = num * num - p->mu * p->mu * p->s * p->s * zeta * (2.0 + zeta);
     double complex G = 2.0 * (p->mu * p->c * C - p->sign * p->a) -
                        (p->mu * p->mu - p->a * p->a) * (2.0 * num / den);
-    return G * 2.0 * csqrt(p->ray) / csqrt(2.0 + zeta);
+    return G * p->jray / csqrt(2.0 + zeta);
 }
 
 /* The ray of the H1 half: steepest descent (chi = pi/2) unless that passes
@@ -136,7 +143,7 @@ void dt_upwash_far_halves(const dt_kg *g, double X0, double Y, double complex ha
     for (int h = 0; h < 2; h++) {
         int sign = h ? -1 : 1;
         double ch = h ? M_PI / 2 : chi, h0 = h ? 0.25 : fmin(0.25, 0.25 * scale);
-        path p = { a, g->mu, c, s, sign, dt_cis(sign * ch) };
+        path p = make_path(a, g->mu, c, s, sign, ch);
         point_ctx q = { Z, sign, p.ray };
         double vmax = sqrt(30.0 / (Z * sin(ch)));
         half[h] = pre * dt_cis(sign * Z) * graded_integral(&p, point_weight, &q, h0, vmax);
@@ -187,7 +194,7 @@ static dt_status ray_setup(const dt_kg *g, double P, double stagger, double b, i
     for (int h = 0; h < 2; h++) {
         int sign = h ? -1 : 1;
         double ch = h ? M_PI / 2 : chi;
-        r->p[h] = (path){ a, g->mu, r->c, r->s, sign, dt_cis(sign * ch) };
+        r->p[h] = make_path(a, g->mu, r->c, r->s, sign, ch);
         r->theta[h] = sign * g->mu * r->T - g->delta * P * sn;
         r->lam[h] = g->mu * r->T * sin(ch);
         r->h0[h] = h ? 0.25 : fmin(0.25, 0.25 * r->scale);
