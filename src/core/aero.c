@@ -149,6 +149,14 @@ static void *kalloc(kstate *s, size_t n, size_t size)
     return dt_arena_alloc(&s->mem, n * size);
 }
 
+/* The same, not zeroed: for arrays filled entirely before they are read. */
+static void *kalloc_raw(kstate *s, size_t n, size_t size)
+{
+    if (size != 0 && n > SIZE_MAX / size)
+        return NULL;
+    return dt_arena_alloc_raw(&s->mem, n * size);
+}
+
 dt_status dt_aero_new(const dt_cascade *c, const dt_aero_resolution *res, dt_aero **out)
 {
     *out = NULL;
@@ -345,7 +353,7 @@ static double kernel_amp(const dt_kg *kg, kernel_kind kind, double Y, double s)
 /* e^{i delta x} at the nodes of a grid: the source half of every kernel phase. */
 static double complex *node_phases(kstate *s, const dt_chord_grid *g, double delta)
 {
-    double complex *e = kalloc(s, g->n > 0 ? g->n : 1, sizeof *e);
+    double complex *e = kalloc_raw(s, g->n > 0 ? g->n : 1, sizeof *e);
     for (int i = 0; e && i < g->n; i++)
         e[i] = dt_cis(delta * g->x[i]);
     return e;
@@ -391,7 +399,7 @@ static dt_status near_images(const dt_aero *a, kstate *s, int r, int q, pair_op 
     p->N0 = -mfar;
     p->b = -p->c0 / P;
     p->nnear = 0;
-    p->near = kalloc(s, MAXNEAR, sizeof *p->near);
+    p->near = kalloc_raw(s, MAXNEAR, sizeof *p->near);   /* filled below as counted */
     if (!p->near)
         return DT_ENOMEM;
     for (int m = mhi; m > mfar; m--) {
@@ -635,7 +643,7 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
         double th = M_PI * (l + 0.5) / nu;
         p->u[l] = cos(th);
     }
-    if (!(p->dct = kalloc(s, (size_t)nu * nu, sizeof(double))))
+    if (!(p->dct = kalloc_raw(s, (size_t)nu * nu, sizeof(double))))
         return -1;
     for (int j = 0; j < nu; j++)
         for (int l = 0; l < nu; l++)
@@ -661,7 +669,7 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
     for (int i = 0; i < nt; i++)
         tau[i] = 0.5 * (1.0 + cos(M_PI * (i + 0.5) / nt));
     for (int sgn = 0; sgn < 2; sgn++) {
-        p->coef[sgn] = kalloc(s, (size_t)nu * nt, sizeof(double complex));
+        p->coef[sgn] = kalloc_raw(s, (size_t)nu * nt, sizeof(double complex));
         if (!p->coef[sgn])
             return -1;
     }
@@ -727,13 +735,13 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
             goto fail;
         if (build_w(s, r))
             goto fail;
-        b->k0 = kalloc(s, b->g.n, sizeof(double complex));
+        b->k0 = kalloc_raw(s, b->g.n, sizeof(double complex));
         if (!b->k0)
             goto fail;
         for (int i = 0; i < b->g.n; i++)
             b->k0[i] = dt_kernel_k0(&s->kg, b->g.x[i]);
         for (int j = 0; j < 2; j++)
-            if (!(b->fiso[j] = kalloc(s, b->g.n, sizeof(double complex))))
+            if (!(b->fiso[j] = kalloc_raw(s, b->g.n, sizeof(double complex))))
                 goto fail;
         dt_plate_pressure(a->cas.mach, k, b->g.n, b->g.x, b->fiso[0], b->fiso[1]);
     }
@@ -745,15 +753,15 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
     for (int r = 0; r < K; r++)
         s->off[r + 1] = s->off[r] + s->bl[r].g.n;
     s->ntot = s->off[K];
-    s->M = kalloc(s, (size_t)s->ntot * s->ntot, sizeof(double complex));
-    s->X = kalloc(s, (size_t)s->ntot * 2 * K, sizeof(double complex));
-    s->ipiv = kalloc(s, s->ntot, sizeof(lapack_int));
+    s->M = kalloc_raw(s, (size_t)s->ntot * s->ntot, sizeof(double complex));
+    s->X = kalloc_raw(s, (size_t)s->ntot * 2 * K, sizeof(double complex));
+    s->ipiv = kalloc_raw(s, s->ntot, sizeof(lapack_int));
     size_t nwork = 1;
     for (int r = 0; r < K; r++)
         for (int q = 0; q < K; q++)
             if ((size_t)s->bl[r].ig.n * s->bl[q].g.n > nwork)
                 nwork = (size_t)s->bl[r].ig.n * s->bl[q].g.n;
-    s->work = kalloc(s, nwork, sizeof *s->work);
+    s->work = kalloc_raw(s, nwork, sizeof *s->work);
     if (!s->M || !s->X || !s->ipiv || !s->work)
         goto fail;
     s->valid = 1;
@@ -812,7 +820,7 @@ static int build_far_weights(kstate *s, int r, int q)
 {
     pair_op *p = &s->pr[r][q];
     const dt_chord_grid *gi = &s->bl[r].ig, *gs = &s->bl[q].g;
-    p->lw = kalloc(s, (size_t)gi->n * gs->n, sizeof(double) * p->nu);
+    p->lw = kalloc_raw(s, (size_t)gi->n * gs->n, sizeof(double) * p->nu);
     if (!p->lw)
         return -1;
     for (int k = 0; k < gi->n; k++)

@@ -15,6 +15,14 @@ static const size_t ALIGN = alignof(max_align_t);
 
 void *dt_arena_alloc(dt_arena *a, size_t bytes)
 {
+    void *p = dt_arena_alloc_raw(a, bytes);
+    if (p)
+        memset(p, 0, bytes);
+    return p;
+}
+
+void *dt_arena_alloc_raw(dt_arena *a, size_t bytes)
+{
     if (bytes > SIZE_MAX - ALIGN)
         return NULL;
     size_t need = (bytes + ALIGN - 1) / ALIGN * ALIGN;
@@ -23,12 +31,11 @@ void *dt_arena_alloc(dt_arena *a, size_t bytes)
     if (a->base && need <= a->cap - a->used) {
         void *p = a->base + a->used;
         a->used += need;
-        memset(p, 0, bytes);
         return p;
     }
     if (need > SIZE_MAX - sizeof(dt_arena_chunk))
         return NULL;
-    dt_arena_chunk *c = calloc(1, sizeof *c + need);
+    dt_arena_chunk *c = malloc(sizeof *c + need);
     if (!c)
         return NULL;
     c->next = a->more;

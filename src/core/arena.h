@@ -30,6 +30,9 @@ typedef struct {
  * when memory is exhausted (or the size overflows). */
 void *dt_arena_alloc(dt_arena *a, size_t bytes);
 
+/* The same, not zeroed: for arrays the caller fills entirely. */
+void *dt_arena_alloc_raw(dt_arena *a, size_t bytes);
+
 /* Take every piece back (they must not be used again). */
 void dt_arena_reset(dt_arena *a);
 
