@@ -6,13 +6,16 @@
  *                    super-cell phase Phi_r = 720 r/N
  * In table format the phases within 1 degree of an acoustic resonance are
  * marked and the discretisation's accuracy is estimated against a refined
- * solution; in CSV format each prints exactly its table. */
+ * solution; in CSV format each prints exactly its table.  A k near the
+ * domain's edges can take a minute (help physics): both show the progress
+ * line of a long command and stop at Ctrl-C between phases. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli/commands.h"
 #include "cli/parse.h"
+#include "cli/progress.h"
 #include "cli/session.h"
 #include "cli/solver.h"
 #include "cli/table.h"
@@ -31,6 +34,31 @@ static int mark_resonances(const dt_cascade *c, int per, double k, const double 
         if (!mark[i] && *ref < 0) *ref = i;
     }
     return any;
+}
+
+/* The loads at n phases (radians) for per blades a period, with a progress
+ * line and Ctrl-C between phases.  Returns 0, or the command's status after
+ * reporting (an interrupt, or the solver's failure). */
+static int phase_loads(struct dt_session *s, const char *cmd, dt_aero *a, int per, int n,
+                       const double *phase, dt_blade_loads *L)
+{
+    dt_progress pc;
+    dt_progress_start(&pc, s, cmd, n, "phases");
+    for (int i = 0; i < n; i++) {
+        pc.done = i;
+        dt_progress_show(&pc, 0);
+        if (dt_interrupted(s)) {
+            dt_progress_end(&pc);
+            return dt_error(s, "%s: interrupted after %d of %d phases", cmd, i, n);
+        }
+        dt_status st = dt_aero_loads(a, s->p.k, phase[i], per, &L[i]);
+        if (st != DT_OK) {
+            dt_progress_end(&pc);
+            return dt_solver_error(s, st, s->p.k, phase[i] * 180 / M_PI, per);
+        }
+    }
+    dt_progress_end(&pc);
+    return 0;
 }
 
 static void accuracy_note(struct dt_session *s, int per, double phase)
@@ -82,25 +110,25 @@ int cmd_aero(struct dt_session *s, int argc, char **argv)
                                          "lah_re", "lah_im", "laa_re", "laa_im", "note" };
     int csv = s->p.format == DT_FORMAT_CSV;
     dt_blade_loads *L = malloc(sizeof *L * n);
-    if (!L) {
+    double *rad = calloc(n, sizeof *rad);
+    if (!L || !rad) {
         free(beta);
+        free(L);
+        free(rad);
         return dt_error(s, "out of memory");
     }
-    for (int i = 0; i < n; i++) {
-        dt_status st = dt_aero_loads(a, k, beta[i] * M_PI / 180, 1, &L[i]);
-        if (st != DT_OK) {
-            int rc = dt_solver_error(s, st, k, beta[i], 1);
-            free(beta);
-            free(L);
-            return rc;
-        }
+    for (int i = 0; i < n; i++)
+        rad[i] = beta[i] * M_PI / 180;
+    int rc = phase_loads(s, "aero", a, 1, n, rad, L);
+    if (rc) {
+        free(beta);
+        free(L);
+        free(rad);
+        return rc;
     }
     dt_table_note(s, "Tuned coefficients of %s at k = %g (M %g, stagger %g deg, solidity %g):",
                   "the current cascade", k, c->mach, s->p.stagger_deg, c->solidity);
-    double rad[n];
     char mark[n];
-    for (int i = 0; i < n; i++)
-        rad[i] = beta[i] * M_PI / 180;
     int ref, flagged = mark_resonances(c, 1, k, rad, n, mark, &ref);
     int notes = !csv && flagged;
     dt_table t;
@@ -124,6 +152,7 @@ int cmd_aero(struct dt_session *s, int argc, char **argv)
         accuracy_note(s, 1, rad[ref]);
     free(beta);
     free(L);
+    free(rad);
     return 0;
 }
 
@@ -144,25 +173,27 @@ int cmd_influence(struct dt_session *s, int argc, char **argv)
     static const char *const on_name[2] = { "Re", "Ro" }, *const set_name[2] = { "e", "o" };
     static const char *const coef_name[4] = { "l_h", "l_a", "m_h", "m_a" };
     dt_influence *f = malloc(sizeof *f * nphi);
-    if (!f)
-        return dt_error(s, "out of memory");
-    for (int r = 0; r < nphi; r++) {
-        double phi = 4 * M_PI * r / c->blades;
-        dt_blade_loads L;
-        dt_status st = dt_aero_loads(a, k, phi, 2, &L);
-        if (st != DT_OK) {
-            free(f);
-            return dt_solver_error(s, st, k, phi * 180 / M_PI, 2);
-        }
-        dt_loads_influence(&L, s->p.ea, &f[r]);
+    dt_blade_loads *L = malloc(sizeof *L * nphi);
+    double *rad = calloc(nphi, sizeof *rad);
+    int rc = 0;
+    if (!f || !L || !rad)
+        rc = dt_error(s, "out of memory");
+    for (int r = 0; !rc && r < nphi; r++)
+        rad[r] = 4 * M_PI * r / c->blades;
+    if (!rc)
+        rc = phase_loads(s, "influence", a, 2, nphi, rad, L);
+    if (rc) {
+        free(f);
+        free(L);
+        free(rad);
+        return rc;
     }
+    for (int r = 0; r < nphi; r++)
+        dt_loads_influence(&L[r], s->p.ea, &f[r]);
     dt_table_note(s, "Influence coefficients at k = %g, detuning %g (reference blades Re, Ro; "
                   "moving set e or o):", k, c->detuning);
     static const char *const hdr[7] = { "phi_deg", "on", "coef", "set", "re", "im", "note" };
-    double rad[nphi];
     char mark[nphi];
-    for (int r = 0; r < nphi; r++)
-        rad[r] = 4 * M_PI * r / c->blades;
     int ref, flagged = mark_resonances(c, 2, k, rad, nphi, mark, &ref);
     int notes = !csv && flagged;
     dt_table t;
@@ -187,5 +218,7 @@ int cmd_influence(struct dt_session *s, int argc, char **argv)
     if (ref >= 0)
         accuracy_note(s, 2, rad[ref]);
     free(f);
+    free(L);
+    free(rad);
     return 0;
 }

@@ -1,0 +1,30 @@
+# aero_repl.sh — a long aero in the interactive session, in a real terminal
+# (tmux): near the domain's edge (solidity 5 at M cos(stagger) 0.97) a k
+# takes seconds and each phase a fraction of one, so aero shows the progress
+# line of a long command after a second, Ctrl-C stops it between phases with
+# "aero: interrupted after N of 60 phases", and the session goes on.
+. "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
+. "${TESTS_SRCDIR:-$(dirname "$0")}/tmux.sh"
+plan 5    # fixed: a test that drops out fails the plan
+
+T=aero
+tm new-session -d -s "$T" -x 200 -y 40 \
+    "env HOME='$HOME' XDG_STATE_HOME='$XDG_STATE_HOME' INPUTRC=/dev/null TERM=screen '$DETUNE' -q; echo EXITED=\$?; sleep 60"
+
+wait_for '^detune> ?$'
+ok $? "the prompt appears" "$(screen)"
+
+keys 'set mach 3 stagger 71.14 solidity 5 k 2 blades 60; aero' Enter
+wait_for 'aero: ([1-9]|[1-5][0-9])/60 phases' 60
+ok $? "a long aero shows its progress on the terminal after a second" "$(screen)"
+keys C-c
+wait_for 'aero: interrupted after [0-9]+ of 60 phases' 30
+ok $? "Ctrl-C stops it between phases: 'aero: interrupted after N of 60 phases'" "$(screen)"
+keys 'set blades 4 k 0.5; set format csv; aero' Enter
+wait_for '^270,' 60
+ok $? "the session goes on: the next aero runs to its end" "$(screen)"
+keys 'quit' Enter
+wait_for '^EXITED=0$'
+ok $? "quit leaves with status 0" "$(screen)"
+
+finish
