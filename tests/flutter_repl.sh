@@ -9,8 +9,7 @@ plan 10    # fixed: a test that drops out fails the plan
 
 T=sweep
 # wide enough that a CSV row of sweep does not wrap
-tm new-session -d -s "$T" -x 200 -y 40 \
-    "env HOME='$HOME' XDG_STATE_HOME='$XDG_STATE_HOME' INPUTRC=/dev/null TERM=screen '$DETUNE' -q; echo EXITED=\$?; sleep 60"
+start_detune 200 40
 
 wait_for '^detune> ?$'
 ok $? "the prompt appears" "$(screen)"

@@ -6,6 +6,8 @@
 #   screen / history      the visible screen / all of it, scrolled-off lines too
 #   keys KEYS...          type into session $T
 #   wait_for ERE [SECS]   until the screen of $T matches (10 s by default)
+#   start_detune W H      session $T, W x H, running `detune -q` in this HOME;
+#                         when it exits the screen shows EXITED=<status>
 TMUX_BIN=${DETUNE_TMUX:-$(command -v tmux)}
 [ -n "$TMUX_BIN" ] && [ -x "$TMUX_BIN" ] || skip_all tmux "tmux is not installed"
 unset TMUX
@@ -27,4 +29,8 @@ wait_for() {
         sleep 0.1
     done
     return 1
+}
+start_detune() {
+    tm new-session -d -s "$T" -x "$1" -y "$2" \
+        "env HOME='$HOME' XDG_STATE_HOME='$XDG_STATE_HOME' INPUTRC=/dev/null TERM=screen '$DETUNE' -q; echo EXITED=\$?; sleep 60"
 }
