@@ -41,8 +41,9 @@
 enum { MAXPER = 2, MAXTAIL = 16, MAXU = 96, MAXNEAR = 256 };
 
 /* Memory a k may keep for what only saves time: the near images' operators
- * (beyond it they are made again at each phase, about a third more time:
- * at solidity 5, M 1.02, stagger 80 ten images took 6 GB at k 1) and the
+ * (beyond it they are made again at each phase, their kernels evaluated
+ * anew: at solidity 5, M 3, k 8, 4 phases took 99 s in 57 MB instead of
+ * 45 s in 5 GB; at M 1.02, stagger 80 ten images took 6 GB at k 1) and the
  * far block's prepared weights (pair_op.lw; beyond it each phase
  * interpolates directly: they would take 28 GB there at k 8). */
 static const double STREAM_BYTES = 256e6, FAR_WEIGHT_BYTES = 64e6;
