@@ -72,24 +72,24 @@ point() {   # the commands that set one grid point
     echo "set mach $1 stagger $2 solidity $3 blades 4 k $4; set format csv"
 }
 
+# computes KIND NAME COMMANDS ROWS FIELDS: when $todo holds KIND, run
+# COMMANDS after the point's settings and assert a finite table of ROWS rows
+# and FIELDS fields; else a counted skip.  The test is named NAME.
+computes() {
+    if [[ " $todo " == *" $1 "* ]]; then
+        run -q -e "$(point "$M" "$X" "$S" "$K"); $3"
+        bad=$(finite_table "$4" "$5")
+        ok $? "$2" "$bad" "$(result)"
+    else
+        skip 1 "" "minutes a run (DETUNE_DOMAIN_FULL=1 runs it)" "$2"
+    fi
+}
+
 while read -r M X S K; do
     where="M $M, stagger $X, solidity $S, k $K"
     todo=$(runs "$M" "$X" "$S" "$K")
-    why="minutes a run (DETUNE_DOMAIN_FULL=1 runs it)"
-    if [[ " $todo " == *" tuned "* ]]; then
-        run -q -e "$(point "$M" "$X" "$S" "$K"); aero"
-        bad=$(finite_table 4 9)
-        ok $? "tuned, $where: aero computes" "$bad" "$(result)"
-    else
-        skip 1 "" "$why" "tuned, $where: aero computes"
-    fi
-    if [[ " $todo " == *" detuned "* ]]; then
-        run -q -e "$(point "$M" "$X" "$S" "$K"); set detuning 0.1; influence"
-        bad=$(finite_table 32 6)
-        ok $? "detuning 0.1, $where: influence computes" "$bad" "$(result)"
-    else
-        skip 1 "" "$why" "detuning 0.1, $where: influence computes"
-    fi
+    computes tuned "tuned, $where: aero computes" "aero" 4 9
+    computes detuned "detuning 0.1, $where: influence computes" "set detuning 0.1; influence" 32 6
 done < <(grid)
 
 # ---- eps = 0: K = 2 reproduces K = 1 ----
