@@ -15,6 +15,7 @@ libdetunecore_la_SOURCES = \
 	chordgrid.c \
 	bessel.h \
 	bessel.c \
+	cis.h \
 	kernels.h \
 	kernels.c \
 	lerch.h \
@@ -38,3 +39,7 @@ libdetunecore_la_SOURCES = \
 
 libdetunecore_la_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS)
 libdetunecore_la_LIBADD = $(LAPACKE_LIBS) $(GSL_LIBS) -lm -lpthread
+# Complex products and quotients without C's recovery of infinite results
+# (Annex G): the core never forms infinities on purpose, and the checks were
+# 5 % of a cold load set (callgrind).  Division still scales against overflow.
+libdetunecore_la_CFLAGS = $(AM_CFLAGS) -fcx-fortran-rules

@@ -18,18 +18,13 @@
 #include <complex.h>
 #include <math.h>
 
+#include "cis.h"
+
 typedef struct {
     double k, mach, B, delta, mu;
 } dt_kg;   /* the Klein–Gordon parameters at one reduced frequency */
 
 void dt_kg_init(dt_kg *g, double mach, double k);
-
-/* e^{it} for real t: cexp's general complex path costs twice a sincos.
- * (Not CMPLX: glibc's complex.h defines it for GCC only, not for clang.) */
-static inline double complex dt_cis(double t)
-{
-    return cos(t) + I * sin(t);
-}
 
 /* Each kernel is e^{-i delta s} times a real amplitude (the _amp functions);
  * a caller that sums a kernel over many s splits that phase. */

@@ -130,7 +130,7 @@ typedef struct { double Z; int sign; double complex ray; } point_ctx;
 static double complex point_weight(const void *ctx, double v)
 {
     const point_ctx *q = ctx;
-    return cexp(I * q->sign * q->Z * v * v * q->ray);
+    return dt_cexp(I * q->sign * q->Z * v * v * q->ray);
 }
 
 void dt_upwash_far_halves(const dt_kg *g, double X0, double Y, double complex half[2],
@@ -169,7 +169,7 @@ static double complex lattice_weight(const void *ctx, double v)
 {
     const lattice_ctx *q = ctx;
     double complex L = q->itheta + q->isz * v * v;
-    return cexp(q->nb * L - I * q->N0 * q->phase) / (1.0 - cexp(L - I * q->phase));
+    return dt_cexp(q->nb * L - I * q->N0 * q->phase) / (1.0 - dt_cexp(L - I * q->phase));
 }
 
 /* The ray of the far images and the two halves' paths. */
@@ -274,8 +274,8 @@ dt_status dt_upwash_tail_init(dt_upwash_tail *t, const dt_kg *g, double P, doubl
         for (int i = 0; i < n; i++) {
             double complex L = I * r.theta[h] + isz * v[i] * v[i];
             t->gw[h][i] = v[n + i] * path_gj(&r.p[h], v[i]) / (2.0 * M_PI);
-            t->eL[h][i] = cexp(L);
-            t->enb[h][i] = cexp(r.nb * L);
+            t->eL[h][i] = dt_cexp(L);
+            t->enb[h][i] = dt_cexp(r.nb * L);
         }
         t->n[h] = n;
         free(v);
