@@ -1,10 +1,12 @@
 /* test_bessel.c — the fast Bessel functions of src/core/bessel.h against GSL's
  * (the functions they were fitted to, evaluated here at points that are not
  * the fitting points: a dense sweep with an irrational step, piece edges, the
- * region boundary x = 8 and both sides of it).  The claim is absolute error
- * 1e-14 for J0, J1, J1/x below x = 8 and 1e-13 times the envelope
- * sqrt(2/(pi x)) above; Y0, Y1 to 1e-13 relative to max(1, |Y|) (the fits of
- * their smooth parts are as good as J's; the logarithm and pole are exact).
+ * boundary x = 32 between the piecewise fits and the Hankel form, and both
+ * sides of it).  The claim is absolute error 1e-14 for J0, J1, J1/x below
+ * x = 8 and 1e-13 times the envelope sqrt(2/(pi x)) above (the pieces from 8
+ * to 32 and the Hankel form beyond); Y0, Y1 to 1e-13 relative to max(1, |Y|)
+ * (the fits of their smooth parts are as good as J's; the logarithm and pole
+ * are exact).
  * Prints TAP. */
 #include <math.h>
 #include <stdio.h>
@@ -40,8 +42,8 @@ int main(void)
             if (f > eyb) { eyb = f; at[4] = x; }
         }
     }
-    /* piece edges (multiples of 1/4) and the region boundary, from both sides */
-    for (int p = 1; p <= 40 && edges_ok; p++)
+    /* piece edges (multiples of 1/4) and the region boundary 32, from both sides */
+    for (int p = 1; p <= 136 && edges_ok; p++)
         for (int s = -1; s <= 1; s++) {
             double x = 0.25 * p + s * 1e-12, j0, j1;
             dt_bessel_j01(x, &j0, &j1);
@@ -59,6 +61,6 @@ int main(void)
     double j0, j1;
     dt_bessel_j01(0.0, &j0, &j1);
     ok(edges_ok && fabs(j0 - 1.0) < 1e-14 && j1 == 0.0 && fabs(dt_bessel_j1x(0.0) - 0.5) < 1e-14,
-       "x = 0 to 1e-14 (the claim), piece edges and x = 8 continuous to 1e-13, j01 = jy01");
+       "x = 0 to 1e-14 (the claim), piece edges and x = 32 continuous to 1e-13, j01 = jy01");
     return done_testing();
 }

@@ -2,20 +2,36 @@
  * from GSL (pthread_once, so threads may share them). */
 #include "bessel.h"
 
+#include <complex.h>
 #include <gsl/gsl_sf_bessel.h>
 #include <math.h>
 #include <pthread.h>
+#include <stdatomic.h>
+
+#include "cis.h"
 
 /* Region A, [0, XA]: NPIECE pieces, polynomials of degree DEG in the local
- * variable u in [-1, 1].  Region B, x > XA: NB Chebyshev terms in 16/x - 1. */
-enum { NPIECE = 32, DEG = 9, NB = 16 };
-static const double XA = 8.0;
-static const double PIECES_PER_UNIT = NPIECE / 8.0;
+ * variable u in [-1, 1].  Region B, x > XA: NB Chebyshev terms in 2 XA/x - 1. */
+enum { NPIECE = 128, DEG = 9, NB = 16 };
+static const double XA = 32.0;
+static const double PIECES_PER_UNIT = NPIECE / XA;
 
 enum { F_J0, F_J1X, F_J2X2, F_G0, F_G1, NFUN };   /* J0, J1/x, J2/x^2, g0, g1 (bessel.h) */
 static double poly[NPIECE][NFUN][DEG + 1];  /* monomial coefficients in u */
-static double cp[2][NB], cq[2][NB];         /* region B, in t = 16/x - 1 */
+static double cp[2][NB], cq[2][NB];         /* region B, in t = 2 XA/x - 1 */
 static pthread_once_t fitted = PTHREAD_ONCE_INIT;
+static atomic_int ready;   /* set (release) when fit_all is done */
+
+static void fit_all(void);
+
+/* The fits, made by the first caller.  The kernels call these functions
+ * ~10^4 times per k, so the common case is one acquire load instead of a
+ * pthread_once call (which would cost as much as a polynomial). */
+static inline void ensure_fitted(void)
+{
+    if (!atomic_load_explicit(&ready, memory_order_acquire))
+        pthread_once(&fitted, fit_all);
+}
 
 /* Chebyshev coefficients of f on [-1, 1] from its values at the n points
  * cos(pi (k + 1/2)/n). */
@@ -65,12 +81,26 @@ static double cheb_sum(const double *c, int n, double t)
     return t * b0 - b1 + c[0];
 }
 
-static double horner(const double *m, double u)
+static inline double horner(const double *m, double u)
 {
     double v = m[DEG];
+#pragma GCC unroll 16
     for (int i = DEG - 1; i >= 0; i--)
         v = v * u + m[i];
     return v;
+}
+
+/* Two polynomials of one piece at one u, their chains interleaved. */
+static inline void horner2(const double *m1, const double *m2, double u, double *v1, double *v2)
+{
+    double a = m1[DEG], b = m2[DEG];
+#pragma GCC unroll 16
+    for (int i = DEG - 1; i >= 0; i--) {
+        a = a * u + m1[i];
+        b = b * u + m2[i];
+    }
+    *v1 = a;
+    *v2 = b;
 }
 
 /* The four region-A functions at x > 0 from GSL. */
@@ -116,6 +146,7 @@ static void fit_all(void)
         cheb_fit(fp, NB, cp[o]);
         cheb_fit(fq, NB, cq[o]);
     }
+    atomic_store_explicit(&ready, 1, memory_order_release);
 }
 
 /* Region A: the piece of x and its local variable. */
@@ -133,7 +164,8 @@ typedef struct { double a, c0, s0, p0, q0, p1, q1; } hankel_form;
 
 static void hankel(double x, hankel_form *h)
 {
-    double t = 2.0 * XA / x - 1.0, sn = sin(x), cs = cos(x);
+    double complex e = dt_cis(x);
+    double t = 2.0 * XA / x - 1.0, sn = cimag(e), cs = creal(e);
     h->a = sqrt(2.0 / (M_PI * x));
     h->c0 = (cs + sn) * M_SQRT1_2;
     h->s0 = (sn - cs) * M_SQRT1_2;
@@ -144,7 +176,7 @@ static void hankel(double x, hankel_form *h)
 }
 
 /* The region-A polynomial f (F_J0 ...) at x <= XA, on the piece of x. */
-static double fit(const double *m, int f, double u)
+static inline double fit(const double *m, int f, double u)
 {
     return horner(m + f * (DEG + 1), u);
 }
@@ -158,12 +190,12 @@ static void hankel_j(const hankel_form *h, double *j0, double *j1)
 
 void dt_bessel_j01(double x, double *j0, double *j1)
 {
-    pthread_once(&fitted, fit_all);
+    ensure_fitted();
     if (x <= XA) {
         double u;
         const double *m = piece(x, &u);
-        *j0 = fit(m, F_J0, u);
-        *j1 = x * fit(m, F_J1X, u);
+        horner2(m + F_J0 * (DEG + 1), m + F_J1X * (DEG + 1), u, j0, j1);
+        *j1 *= x;
         return;
     }
     hankel_form h;
@@ -176,7 +208,7 @@ double dt_bessel_j1x(double x)
     double j0, j1;
     if (x <= XA) {
         double u;
-        pthread_once(&fitted, fit_all);
+        ensure_fitted();
         const double *m = piece(x, &u);
         return fit(m, F_J1X, u);
     }
@@ -189,10 +221,9 @@ void dt_bessel_j12s(double x, double *j1x, double *j2x2)
     double j0, j1;
     if (x <= XA) {
         double u;
-        pthread_once(&fitted, fit_all);
+        ensure_fitted();
         const double *m = piece(x, &u);
-        *j1x = fit(m, F_J1X, u);
-        *j2x2 = fit(m, F_J2X2, u);
+        horner2(m + F_J1X * (DEG + 1), m + F_J2X2 * (DEG + 1), u, j1x, j2x2);
         return;
     }
     dt_bessel_j01(x, &j0, &j1);   /* J2 = 2 J1/x - J0: no cancellation past x = 8 */
@@ -202,15 +233,17 @@ void dt_bessel_j12s(double x, double *j1x, double *j2x2)
 
 void dt_bessel_jy01(double x, double *j0, double *j1, double *y0, double *y1)
 {
-    pthread_once(&fitted, fit_all);
+    ensure_fitted();
     if (x <= XA) {
         double u;
         const double *m = piece(x, &u);
         double l = M_2_PI * log(0.5 * x);
-        *j0 = fit(m, F_J0, u);
-        *j1 = x * fit(m, F_J1X, u);
-        *y0 = l * *j0 + fit(m, F_G0, u);
-        *y1 = l * *j1 - M_2_PI / x + fit(m, F_G1, u);
+        double g0, g1;
+        horner2(m + F_J0 * (DEG + 1), m + F_J1X * (DEG + 1), u, j0, j1);
+        horner2(m + F_G0 * (DEG + 1), m + F_G1 * (DEG + 1), u, &g0, &g1);
+        *j1 *= x;
+        *y0 = l * *j0 + g0;
+        *y1 = l * *j1 - M_2_PI / x + g1;
         return;
     }
     hankel_form h;

@@ -2,18 +2,20 @@
  *
  * The kernels evaluate Bessel functions some 10^4 times per reduced
  * frequency, and GSL's general-purpose routines were half of that time.  Here:
- *   0 <= x <= 8:  piecewise polynomials on 32 pieces of width 1/4, degree 9
+ *   0 <= x <= 32: piecewise polynomials on 128 pieces of width 1/4, degree 9
  *                 in the local variable (Horner), for J0, J1/x, J2/x^2 (all
  *                 entire, so no cancellation as x -> 0) and for the
  *                 smooth parts of Y0, Y1 left after their logarithm and pole:
  *                   Y0 = (2/pi) ln(x/2) J0 + g0(x),
  *                   Y1 = (2/pi) ln(x/2) J1 - 2/(pi x) + g1(x),
  *                 g0 and g1 entire (a degree-9 fit of a piece of width 1/4
- *                 errs by ~1e-15);
- *   x > 8:        the Hankel form J_n = sqrt(2/(pi x)) (P_n cos chi_n - Q_n
+ *                 errs by ~1e-15).  The pieces reach 32, not just 8, because
+ *                 the kernels' arguments mostly lie below 32 and a piece costs
+ *                 a fifth of the Hankel form (a sincos and four series);
+ *   x > 32:       the Hankel form J_n = sqrt(2/(pi x)) (P_n cos chi_n - Q_n
  *                 sin chi_n), Y_n = sqrt(2/(pi x)) (P_n sin chi_n + Q_n cos
  *                 chi_n), chi_n = x - n pi/2 - pi/4, with the slowly varying
- *                 P_n, Q_n as Chebyshev series in 16/x - 1 (one sincos serves
+ *                 P_n, Q_n as Chebyshev series in 64/x - 1 (one sincos serves
  *                 both orders).
  * Every coefficient is fitted to GSL's J0, J1, Y0, Y1 once per process (at
  * Chebyshev points, by a cosine transform; pthread_once, so threads share
