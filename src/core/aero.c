@@ -961,18 +961,28 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 for (size_t t = 0; t < (size_t)ni * ns; t++)
                     Qs[t] += e * im->Q[t];
             }
-            /* block += W_r * Qs, written straight into the system matrix */
+            /* block += W_r * Qs, written straight into the system matrix.
+             * W's rows end early (the self-influence integral stops at x_i),
+             * so zero groups are skipped; four k's per pass over the row
+             * make the loads and stores of out[] four times fewer. */
             double complex *blk = s->M + (size_t)s->off[r] * N + s->off[q];
             for (int row = 0; row < nt; row++) {
                 const double complex *w = bt->W + (size_t)row * ni;
                 double complex *out = blk + (size_t)row * N;
-                for (int k = 0; k < ni; k++) {
-                    double complex wk = w[k];
-                    if (wk == 0)
+                int k = 0;
+                for (; k + 4 <= ni; k += 4) {
+                    double complex w0 = w[k], w1 = w[k + 1], w2 = w[k + 2], w3 = w[k + 3];
+                    if (w0 == 0 && w1 == 0 && w2 == 0 && w3 == 0)
                         continue;
+                    const double complex *q0 = Qs + (size_t)k * ns, *q1 = q0 + ns,
+                                         *q2 = q1 + ns, *q3 = q2 + ns;
+                    for (int j = 0; j < ns; j++)
+                        out[j] += (w0 * q0[j] + w1 * q1[j]) + (w2 * q2[j] + w3 * q3[j]);
+                }
+                for (; k < ni; k++) {
                     const double complex *qrow = Qs + (size_t)k * ns;
                     for (int j = 0; j < ns; j++)
-                        out[j] += wk * qrow[j];
+                        out[j] += w[k] * qrow[j];
                 }
             }
             for (int i = 0; i < p->nnear; i++) {
