@@ -646,9 +646,14 @@ static int build_tail(const dt_aero *a, kstate *s, int r, int q)
     }
     if (!(p->dct = kalloc_raw(s, (size_t)nu * nu, sizeof(double))))
         return -1;
+    /* cos(j pi (l + 1/2)/nu) = cos(pi m/(2 nu)), m = j (2l + 1) mod 4 nu: one
+     * table of 4 nu cosines instead of nu^2 calls */
+    double cq[4 * MAXU];
+    for (int m = 0; m < 4 * nu; m++)
+        cq[m] = cos(M_PI * m / (2.0 * nu));
     for (int j = 0; j < nu; j++)
         for (int l = 0; l < nu; l++)
-            p->dct[j * nu + l] = cos(j * M_PI * (l + 0.5) / nu);
+            p->dct[j * nu + l] = cq[j * (2 * l + 1) % (4 * nu)];
     /* The fit in tau = nu0/nu on [0, 1] meets the kernel's singularity (the
      * source chord reaching the Mach line) at tau = m, the margin in chords
      * by which the first far image lies inside the cone; its error falls

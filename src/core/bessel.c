@@ -81,26 +81,30 @@ static double cheb_sum(const double *c, int n, double t)
     return t * b0 - b1 + c[0];
 }
 
-static inline double horner(const double *m, double u)
+/* A degree-9 polynomial by Estrin's scheme: pairs combined with u^2, u^4,
+ * u^8, so the chain of dependent operations is 7 deep instead of Horner's 18
+ * (the kernels' loops are bound by that latency; |u| <= 1 and the
+ * coefficients decay, so the rounding is as good). */
+_Static_assert(DEG == 9, "estrin() is written out for degree 9");
+static inline double estrin(const double *m, double u, double u2, double u4, double u8)
 {
-    double v = m[DEG];
-#pragma GCC unroll 16
-    for (int i = DEG - 1; i >= 0; i--)
-        v = v * u + m[i];
-    return v;
+    double p01 = m[0] + m[1] * u, p23 = m[2] + m[3] * u, p45 = m[4] + m[5] * u;
+    double p67 = m[6] + m[7] * u, p89 = m[8] + m[9] * u;
+    return (p01 + p23 * u2) + (p45 + p67 * u2) * u4 + p89 * u8;
 }
 
-/* Two polynomials of one piece at one u, their chains interleaved. */
+static inline double horner(const double *m, double u)
+{
+    double u2 = u * u, u4 = u2 * u2;
+    return estrin(m, u, u2, u4, u4 * u4);
+}
+
+/* Two polynomials of one piece at one u, sharing the powers. */
 static inline void horner2(const double *m1, const double *m2, double u, double *v1, double *v2)
 {
-    double a = m1[DEG], b = m2[DEG];
-#pragma GCC unroll 16
-    for (int i = DEG - 1; i >= 0; i--) {
-        a = a * u + m1[i];
-        b = b * u + m2[i];
-    }
-    *v1 = a;
-    *v2 = b;
+    double u2 = u * u, u4 = u2 * u2, u8 = u4 * u4;
+    *v1 = estrin(m1, u, u2, u4, u8);
+    *v2 = estrin(m2, u, u2, u4, u8);
 }
 
 /* The four region-A functions at x > 0 from GSL. */
