@@ -342,12 +342,17 @@ static void add_point_row(const dt_chord_grid *g, double y, double complex scale
 /* The three kernels of the image operators as e^{-i delta s} amp(s) (kernels.h). */
 typedef enum { KERNEL_K0, KERNEL_B, KERNEL_R } kernel_kind;
 
-static double kernel_amp(const dt_kg *kg, kernel_kind kind, double Y, double s)
+/* amp[i] = the kernel's amplitude at separation shift - q[i].t, all at once. */
+static void kernel_amps(const dt_kg *kg, kernel_kind kind, double Y, double shift,
+                        const qpoint *q, int n, double *amp)
 {
+    double s[n];
+    for (int i = 0; i < n; i++)
+        s[i] = shift - q[i].t;
     switch (kind) {
-    case KERNEL_K0: return dt_kernel_k0_amp(kg, s);
-    case KERNEL_B: return dt_kernel_b_amp(kg, Y, s);
-    default: return dt_kernel_r_amp(kg, Y, s);
+    case KERNEL_K0: dt_kernel_k0_amps(kg, n, s, amp); break;
+    case KERNEL_B: dt_kernel_b_amps(kg, Y, n, s, amp); break;
+    default: dt_kernel_r_amps(kg, Y, n, s, amp); break;
     }
 }
 
@@ -370,10 +375,14 @@ static void add_kernel_row(const dt_chord_grid *g, const double complex *eg, dou
 {
     qpoint q[g->n];            /* quad_points writes at most g->n */
     double complex v[g->n];
+    double amp[g->n];
     int n = quad_points(g, lo, hi, q);
+    if (n == 0)
+        return;
+    kernel_amps(kg, kind, Y, shift, q, n, amp);
     for (int i = 0; i < n; i++) {
         double complex e = q[i].node >= 0 ? eg[q[i].node] : dt_cis(kg->delta * q[i].t);
-        v[i] = kernel_amp(kg, kind, Y, shift - q[i].t) * e;
+        v[i] = amp[i] * e;
     }
     add_values_row(g, q, n, v, scale * dt_cis(-kg->delta * shift), row);
 }

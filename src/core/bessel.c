@@ -192,9 +192,10 @@ static void hankel_j(const hankel_form *h, double *j0, double *j1)
     *j1 = h->a * (h->p1 * h->s0 + h->q1 * h->c0);
 }
 
-void dt_bessel_j01(double x, double *j0, double *j1)
+/* The bodies, inline so that the array versions below run their points
+ * side by side (fitted tables assumed). */
+static inline void j01(double x, double *j0, double *j1)
 {
-    ensure_fitted();
     if (x <= XA) {
         double u;
         const double *m = piece(x, &u);
@@ -205,6 +206,33 @@ void dt_bessel_j01(double x, double *j0, double *j1)
     hankel_form h;
     hankel(x, &h);
     hankel_j(&h, j0, j1);
+}
+
+static inline void j12s(double x, double *j1x, double *j2x2)
+{
+    if (x <= XA) {
+        double u;
+        const double *m = piece(x, &u);
+        horner2(m + F_J1X * (DEG + 1), m + F_J2X2 * (DEG + 1), u, j1x, j2x2);
+        return;
+    }
+    double j0, j1;
+    j01(x, &j0, &j1);   /* J2 = 2 J1/x - J0: no cancellation past x = 8 */
+    *j1x = j1 / x;
+    *j2x2 = (2.0 * *j1x - j0) / (x * x);
+}
+
+void dt_bessel_j01(double x, double *j0, double *j1)
+{
+    ensure_fitted();
+    j01(x, j0, j1);
+}
+
+void dt_bessel_j01_n(int n, const double *x, double *j0, double *j1)
+{
+    ensure_fitted();
+    for (int i = 0; i < n; i++)
+        j01(x[i], &j0[i], &j1[i]);
 }
 
 double dt_bessel_j1x(double x)
@@ -222,17 +250,15 @@ double dt_bessel_j1x(double x)
 
 void dt_bessel_j12s(double x, double *j1x, double *j2x2)
 {
-    double j0, j1;
-    if (x <= XA) {
-        double u;
-        ensure_fitted();
-        const double *m = piece(x, &u);
-        horner2(m + F_J1X * (DEG + 1), m + F_J2X2 * (DEG + 1), u, j1x, j2x2);
-        return;
-    }
-    dt_bessel_j01(x, &j0, &j1);   /* J2 = 2 J1/x - J0: no cancellation past x = 8 */
-    *j1x = j1 / x;
-    *j2x2 = (2.0 * *j1x - j0) / (x * x);
+    ensure_fitted();
+    j12s(x, j1x, j2x2);
+}
+
+void dt_bessel_j12s_n(int n, const double *x, double *j1x, double *j2x2)
+{
+    ensure_fitted();
+    for (int i = 0; i < n; i++)
+        j12s(x[i], &j1x[i], &j2x2[i]);
 }
 
 void dt_bessel_jy01(double x, double *j0, double *j1, double *y0, double *y1)

@@ -34,6 +34,12 @@ double dt_bessel_j1x(double x);
  * cascade kernel's two terms. */
 void dt_bessel_j12s(double x, double *j1x, double *j2x2);
 
+/* The same at n points x[] (x[i] >= 0) at once: the evaluations are
+ * independent, so a loop over them is bound by throughput, not by the
+ * latency of one polynomial after another (the kernel rows' case). */
+void dt_bessel_j01_n(int n, const double *x, double *j0, double *j1);
+void dt_bessel_j12s_n(int n, const double *x, double *j1x, double *j2x2);
+
 /* J0, J1, Y0, Y1 at x > 0. */
 void dt_bessel_jy01(double x, double *j0, double *j1, double *y0, double *y1);
 

@@ -41,6 +41,44 @@ double dt_kernel_r_amp(const dt_kg *g, double Y, double s)
     return mu2 * (a + mu2 * Y * Y * b);
 }
 
+void dt_kernel_k0_amps(const dt_kg *g, int n, const double *s, double *out)
+{
+    if (n <= 0)
+        return;
+    double z[n], j1[n];
+    for (int i = 0; i < n; i++)
+        z[i] = g->mu * s[i];
+    dt_bessel_j01_n(n, z, out, j1);
+}
+
+void dt_kernel_b_amps(const dt_kg *g, double Y, int n, const double *s, double *out)
+{
+    if (n <= 0)
+        return;
+    double z[n], j0[n], j1[n];
+    for (int i = 0; i < n; i++)
+        z[i] = g->mu * s[i];
+    dt_bessel_j01_n(n, z, j0, j1);
+    double c = 0.5 * g->mu * g->mu * Y;
+    for (int i = 0; i < n; i++)
+        out[i] = -g->mu * j1[i] - c * j0[i];
+}
+
+void dt_kernel_r_amps(const dt_kg *g, double Y, int n, const double *s, double *out)
+{
+    if (n <= 0)
+        return;
+    double z[n], a[n], b[n];
+    for (int i = 0; i < n; i++) {
+        double d = (s[i] - Y) * (s[i] + Y);
+        z[i] = s[i] > Y ? g->mu * sqrt(d) : 0.0;
+    }
+    dt_bessel_j12s_n(n, z, a, b);
+    double mu2 = g->mu * g->mu, c = mu2 * Y * Y;
+    for (int i = 0; i < n; i++)
+        out[i] = s[i] > Y ? mu2 * (a[i] + c * b[i]) : 0.0;
+}
+
 double complex dt_kernel_k0(const dt_kg *g, double s)
 {
     return dt_cis(-g->delta * s) * dt_kernel_k0_amp(g, s);

@@ -32,6 +32,13 @@ double dt_kernel_k0_amp(const dt_kg *g, double s);
 double dt_kernel_b_amp(const dt_kg *g, double Y, double s);
 double dt_kernel_r_amp(const dt_kg *g, double Y, double s);   /* 0 for s <= Y */
 
+/* The amplitudes at n separations s[] (n >= 0) at once, out[i] = the _amp
+ * function at s[i] to the last bit: the Bessel evaluations then run side by
+ * side (bessel.h), which the kernel rows' loops need. */
+void dt_kernel_k0_amps(const dt_kg *g, int n, const double *s, double *out);
+void dt_kernel_b_amps(const dt_kg *g, double Y, int n, const double *s, double *out);
+void dt_kernel_r_amps(const dt_kg *g, double Y, int n, const double *s, double *out);
+
 double complex dt_kernel_k0(const dt_kg *g, double s);
 double complex dt_kernel_b(const dt_kg *g, double Y, double s);
 /* Regular kernel, s > Y >= 0 (0 returned for s <= Y). */
