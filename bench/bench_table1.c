@@ -10,7 +10,9 @@
  * [0.5, 2.5] as examples/table1.dt searches.  Then one rotor answered cold
  * (a new geometry: fresh solver and cache, one coupled search over the
  * default krange giving k_f strict and main), tuned and detuned, median of
- * RUNS (physics.md §5: <= 100 ms tuned, <= 250 ms detuned); with the
+ * RUNS, on one thread.  The target for a new geometry (<= 100 ms tuned,
+ * <= 250 ms detuned) is the explorer's on this machine's cores, which
+ * bench_explore measures; this line shows what one core needs.  With the
  * argument `rotor`, only these. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -120,9 +122,11 @@ static int measure_rotor(const dt_flutter_opts *o, double eps)
     for (int i = 0; i < RUNS; i++)
         c[i] = t[i].cpu;
     qsort(c, RUNS, sizeof *c, cmp_double);
-    printf("One rotor, cold, %s (x_alpha 0.1, ratio 0.6), k in [%g, %g]: k_f %.5f, k_f,main %.5f\n",
-           eps != 0 ? "detuned eps 0.1" : "tuned", o->klo, o->khi, res.strict.kf, res.main.kf);
-    printf("  wall-clock median of %d runs: %8.4f s   (fastest %.4f, slowest %.4f; target <= %s)\n",
+    printf("One rotor, cold, %s (x_alpha 0.1, ratio 0.6), k in [%g, %g], %d thread%s: "
+           "k_f %.5f, k_f,main %.5f\n", eps != 0 ? "detuned eps 0.1" : "tuned", o->klo, o->khi,
+           o->threads, o->threads > 1 ? "s" : "", res.strict.kf, res.main.kf);
+    printf("  wall-clock median of %d runs: %8.4f s   (fastest %.4f, slowest %.4f; the target, "
+           "<= %s on this machine's cores, is the explorer's: bench_explore)\n",
            RUNS, t[RUNS / 2].wall, t[0].wall, t[RUNS - 1].wall, eps != 0 ? "0.25 s" : "0.1 s");
     printf("  CPU time median:              %8.4f s   (fastest %.4f, slowest %.4f)\n", c[RUNS / 2],
            c[0], c[RUNS - 1]);
