@@ -44,15 +44,21 @@ void *dt_arena_alloc_raw(dt_arena *a, size_t bytes)
     return c->data;
 }
 
-void dt_arena_reset(dt_arena *a)
+/* The overflow chunks go back to malloc. */
+static void free_chunks(dt_arena *a)
 {
-    size_t total = a->used + a->more_bytes;
     while (a->more) {
         dt_arena_chunk *n = a->more->next;
         free(a->more);
         a->more = n;
     }
     a->more_bytes = 0;
+}
+
+void dt_arena_reset(dt_arena *a)
+{
+    size_t total = a->used + a->more_bytes;
+    free_chunks(a);
     a->used = 0;
     if (total > a->cap || a->cap > DT_ARENA_KEEP) {   /* grow to fit in one, or let go */
         free(a->base);
@@ -66,10 +72,12 @@ void dt_arena_reset(dt_arena *a)
     }
 }
 
+/* The chunks and the base block, without reset's regrowing (which would
+ * allocate a block only to free it). */
 void dt_arena_free(dt_arena *a)
 {
-    dt_arena_reset(a);
+    free_chunks(a);
     free(a->base);
     a->base = NULL;
-    a->cap = 0;
+    a->cap = a->used = 0;
 }
