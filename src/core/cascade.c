@@ -12,35 +12,28 @@ dt_cascade dt_cascade_b(void)
     return c;
 }
 
-static dt_status refuse(char *msg, size_t len, dt_status s, const char *text)
-{
-    if (msg && len)
-        snprintf(msg, len, "%s", text);
-    return s;
-}
-
 dt_status dt_cascade_check(const dt_cascade *c, char *msg, size_t len)
 {
     char buf[200];
     if (!(isfinite(c->mach) && c->mach > 1.0))
-        return refuse(msg, len, DT_EINVAL, "mach must be > 1 (supersonic relative flow)");
+        return dt_refuse(msg, len, DT_EINVAL, "mach must be > 1 (supersonic relative flow)");
     if (!(isfinite(c->stagger) && c->stagger > 0.0 && c->stagger < M_PI / 2))
-        return refuse(msg, len, DT_EINVAL, "stagger must lie in (0, 90) degrees");
+        return dt_refuse(msg, len, DT_EINVAL, "stagger must lie in (0, 90) degrees");
     if (!(isfinite(c->solidity) && c->solidity > 0.0))
-        return refuse(msg, len, DT_EINVAL, "solidity must be > 0");
+        return dt_refuse(msg, len, DT_EINVAL, "solidity must be > 0");
     if (!(isfinite(c->detuning) && c->detuning >= 0.0 && c->detuning < 1.0))
-        return refuse(msg, len, DT_EINVAL, "detuning must lie in [0, 1)");
+        return dt_refuse(msg, len, DT_EINVAL, "detuning must lie in [0, 1)");
     if (c->blades < 2)
-        return refuse(msg, len, DT_EINVAL, "blades must be an integer >= 2");
+        return dt_refuse(msg, len, DT_EINVAL, "blades must be an integer >= 2");
     if (c->detuning != 0.0 && c->blades % 2)
-        return refuse(msg, len, DT_EINVAL,
+        return dt_refuse(msg, len, DT_EINVAL,
                       "blades must be even when detuning is not 0 (alternate spacing pairs the blades)");
     double ma = c->mach * cos(c->stagger);
     if (!(ma < 1.0)) {
         snprintf(buf, sizeof buf,
                  "axial Mach number M cos(stagger) = %.6g must be < 1: the theory covers a subsonic "
                  "leading-edge locus only", ma);
-        return refuse(msg, len, DT_EGEOMETRY, buf);
+        return dt_refuse(msg, len, DT_EGEOMETRY, buf);
     }
     /* Near-sonic axial flow: the same reason as the mach limit (B >= 0.2,
      * nearer 1 transonic), now for the axial component.  As M cos(xi) -> 1 a
@@ -55,9 +48,9 @@ dt_status dt_cascade_check(const dt_cascade *c, char *msg, size_t len)
                  "is transonic (Mach waves run almost along the leading-edge locus), beyond "
                  "linearized theory", ma,
                  DT_AXIAL_MACH_MAX);
-        return refuse(msg, len, DT_EGEOMETRY, buf);
+        return dt_refuse(msg, len, DT_EGEOMETRY, buf);
     }
-    return refuse(msg, len, DT_OK, "");
+    return dt_refuse(msg, len, DT_OK, "");
 }
 
 void dt_cascade_derive(const dt_cascade *c, dt_cascade_derived *d)

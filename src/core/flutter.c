@@ -63,13 +63,6 @@ void dt_flutter_opts_default(dt_flutter_opts *o)
     o->threads = 1;
 }
 
-static dt_status refuse(char *msg, size_t len, dt_status s, const char *text)
-{
-    if (msg && len)
-        snprintf(msg, len, "%s", text);
-    return s;
-}
-
 dt_status dt_flutter_check(const dt_flutter_problem *p, const dt_flutter_opts *o, char *msg,
                            size_t len)
 {
@@ -77,38 +70,38 @@ dt_status dt_flutter_check(const dt_flutter_problem *p, const dt_flutter_opts *o
     if (st != DT_OK)
         return st;
     if (!p->loads)
-        return refuse(msg, len, DT_EINVAL, "no aerodynamic provider");
+        return dt_refuse(msg, len, DT_EINVAL, "no aerodynamic provider");
     if (p->per != 1 && p->per != 2)
-        return refuse(msg, len, DT_EINVAL, "per must be 1 (tuned) or 2 (alternate blades)");
+        return dt_refuse(msg, len, DT_EINVAL, "per must be 1 (tuned) or 2 (alternate blades)");
     if (p->per == 2 && p->cascade.blades % 2)
-        return refuse(msg, len, DT_EINVAL,
+        return dt_refuse(msg, len, DT_EINVAL,
                       "blades must be even for the alternate-blade (detuned) model");
     if (p->per == 1 && p->cascade.detuning != 0)
-        return refuse(msg, len, DT_EINVAL,
+        return dt_refuse(msg, len, DT_EINVAL,
                       "a detuned cascade (detuning != 0) needs the alternate-blade model (per 2)");
     if (p->per == 1 && dt_structure_detuned(&p->structure))
-        return refuse(msg, len, DT_EINVAL,
+        return dt_refuse(msg, len, DT_EINVAL,
                       "structurally detuned blade sets need the alternate-blade model (per 2)");
     if (!(isfinite(p->ea) && p->ea >= 0 && p->ea <= 1))
-        return refuse(msg, len, DT_EINVAL, "ea (elastic axis) must lie in [0, 1] chords from the LE");
+        return dt_refuse(msg, len, DT_EINVAL, "ea (elastic axis) must lie in [0, 1] chords from the LE");
     st = p->per == 1 ? dt_section_check(&p->structure.set[0], msg, len)
                      : dt_structure_check(&p->structure, msg, len);
     if (st != DT_OK)
         return st;
     if (o) {
         if (!(isfinite(o->klo) && isfinite(o->khi) && o->klo > 0 && o->khi > o->klo))
-            return refuse(msg, len, DT_EINVAL, "krange must satisfy 0 < LO < HI");
+            return dt_refuse(msg, len, DT_EINVAL, "krange must satisfy 0 < LO < HI");
         if (!(o->kstep > 0) || (o->khi - o->klo) / o->kstep > 1e6)
-            return refuse(msg, len, DT_EINVAL, "kstep must be > 0 and give at most 1e6 points");
+            return dt_refuse(msg, len, DT_EINVAL, "kstep must be > 0 and give at most 1e6 points");
         if (!(o->ktol > 0 && o->ktol < o->khi - o->klo))
-            return refuse(msg, len, DT_EINVAL, "ktol must be > 0 and smaller than the range");
+            return dt_refuse(msg, len, DT_EINVAL, "ktol must be > 0 and smaller than the range");
         if (!(isfinite(o->kwidth) && o->kwidth > 0 && o->kwidth < o->khi - o->klo))
-            return refuse(msg, len, DT_EINVAL,
+            return dt_refuse(msg, len, DT_EINVAL,
                           "kwidth must be > 0 and smaller than the range");
         if (!(isfinite(o->resband) && o->resband >= 0))
-            return refuse(msg, len, DT_EINVAL, "resband must be >= 0");
+            return dt_refuse(msg, len, DT_EINVAL, "resband must be >= 0");
         if (!(isfinite(o->reswidth) && o->reswidth >= 0) || o->resnpts < 0 || o->resnpts > 1000)
-            return refuse(msg, len, DT_EINVAL,
+            return dt_refuse(msg, len, DT_EINVAL,
                           "reswidth must be >= 0 and resnpts in 0 .. 1000");
     }
     if (msg && len)

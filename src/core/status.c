@@ -1,5 +1,7 @@
-/* status.c — text for the core's status codes. */
+/* status.c — text for the core's status codes, and the checks' refusal. */
 #include "status.h"
+
+#include <stdio.h>
 
 const char *dt_strerror(dt_status s)
 {
@@ -15,4 +17,11 @@ const char *dt_strerror(dt_status s)
     case DT_ERESOLUTION: return "beyond the solver's resolution limits (not a lack of memory)";
     }
     return "unknown error";
+}
+
+dt_status dt_refuse(char *msg, size_t len, dt_status s, const char *text)
+{
+    if (msg && len)
+        snprintf(msg, len, "%s", text);
+    return s;
 }

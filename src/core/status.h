@@ -4,6 +4,8 @@
 #ifndef DT_STATUS_H
 #define DT_STATUS_H
 
+#include <stddef.h>
+
 typedef enum {
     DT_OK = 0,
     DT_EINVAL,      /* an argument is out of its allowed range */
@@ -19,5 +21,9 @@ typedef enum {
 
 /* A short English description of a status code (static storage, never NULL). */
 const char *dt_strerror(dt_status s);
+
+/* Refuse an input: write the reason `text` to msg (len bytes, when msg is
+ * not NULL and len > 0) and return s — the checks' one way of saying no. */
+dt_status dt_refuse(char *msg, size_t len, dt_status s, const char *text);
 
 #endif

@@ -55,13 +55,6 @@
 
 enum { MAXN = 4 };
 
-static dt_status refuse(char *msg, size_t len, const char *text)
-{
-    if (msg && len)
-        snprintf(msg, len, "%s", text);
-    return DT_EINVAL;
-}
-
 static dt_status check_set(const dt_section *s, const char *who, char *msg,
                            size_t len)
 {
@@ -90,7 +83,7 @@ static dt_status check_set(const dt_section *s, const char *who, char *msg,
         return DT_OK;
     }
     snprintf(buf, sizeof buf, "%s%s", who, what);
-    return refuse(msg, len, buf);
+    return dt_refuse(msg, len, DT_EINVAL, buf);
 }
 
 dt_status dt_section_check(const dt_section *s, char *msg, size_t len)
