@@ -7,25 +7,9 @@
 #include <string.h>
 
 #include "cli/session.h"
+#include "plot/plot.h"
 
 enum { MIN_WIDTH = 12 };
-
-/* One CSV field: quoted (RFC 4180) when it holds a comma, a quote or a
- * line break. */
-static void csv_cell(FILE *f, const char *cell)
-{
-    if (!cell[strcspn(cell, ",\"\r\n")]) {
-        fputs(cell, f);
-        return;
-    }
-    fputc('"', f);
-    for (; *cell; cell++) {
-        if (*cell == '"')
-            fputc('"', f);
-        fputc(*cell, f);
-    }
-    fputc('"', f);
-}
 
 void dt_table_begin(dt_table *t, struct dt_session *s, int ncols, const char *const *names)
 {
@@ -48,7 +32,7 @@ void dt_table_begin(dt_table *t, struct dt_session *s, int ncols, const char *co
         if (t->csv) {
             if (i)
                 fputc(',', s->out);
-            csv_cell(s->out, names[i]);
+            dt_csv_field(s->out, names[i]);
         } else
             fprintf(s->out, "%s%*s", i ? "  " : "", t->width[i], names[i]);
     }
@@ -80,7 +64,7 @@ void dt_table_row(dt_table *t, const char *types, ...)
         if (t->csv) {
             if (i)
                 fputc(',', t->s->out);
-            csv_cell(t->s->out, cell);
+            dt_csv_field(t->s->out, cell);
         } else
             fprintf(t->s->out, "%s%*s", i ? "  " : "", t->width[i], cell);
     }

@@ -51,7 +51,7 @@ void dtp_block_columns(dtp_script *sc, int blk, const char *columns, const char 
     snprintf(sc->block[blk].series, sizeof sc->block[blk].series, "%s", series ? series : "");
 }
 
-static void csv_field(FILE *f, const char *text)
+void dt_csv_field(FILE *f, const char *text)
 {
     if (!text[strcspn(text, ",\"\r\n")]) {
         fputs(text, f);
@@ -89,7 +89,7 @@ int dtp_script_csv(const dtp_script *sc, const char *path)
                     segment++;
                 rows = 0;
             } else if (line[0] != '#') {
-                csv_field(f, b->series);
+                dt_csv_field(f, b->series);
                 fprintf(f, ",%d", segment);
                 /* the numbers as gnuplot reads them, commas for blanks */
                 for (size_t j = 0; j < n;) {
