@@ -27,8 +27,10 @@ wait_for 'alone +data +detuned +main +seed'
 ok $? "plot kf Tab Tab lists alone, data, detuned, main, seed" "$(screen)"
 keys C-u 'set terminal dumb' Enter
 
-# A long figure shows its progress, and Ctrl-C stops it.
-keys 'plot kf 0.1 2 0.1 detuned 10%' Enter
+# A long figure shows its progress, and Ctrl-C stops it.  381 ratios take
+# some seconds, so the Ctrl-C lands in the computation (20 ratios took under
+# a second once the solver got faster, and it reached gnuplot's drawing).
+keys 'plot kf 0.1 2 0.005 detuned 10%' Enter
 wait_for 'plot kf: +[0-9]+% \(Ctrl-C stops\)' 15
 ok $? "plot kf shows its progress" "$(screen)"
 keys C-c
