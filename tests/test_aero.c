@@ -4,8 +4,9 @@
  * coefficients at k = 1 (shared/validation, copied here), the phase-average
  * identity, the eps = 0 identity between the detuned and the tuned solvers,
  * convergence under refinement of every discretisation parameter, continuity
- * in eps and across an acoustic resonance, and refusal of geometry the theory
- * does not cover.  Prints TAP. */
+ * in eps and across an acoustic resonance, refusal of geometry the theory
+ * does not cover, and the caller's hooks (progress and a stop inside a k's
+ * set-up).  Prints TAP. */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -440,10 +441,65 @@ static void test_refusals(void)
     dt_aero_free(a);
 }
 
+/* The hooks: a k's set-up reports nondecreasing fractions in [0, 1] after
+ * each image blade; a stop inside it returns DT_EINTERRUPT, and the next call
+ * (no hooks) gives a fresh solver's loads bit for bit: the half-made k was
+ * forgotten. */
+typedef struct { int calls, stop_at, monotone; double last; } hook_log;
+
+static int hk_interrupt(void *ctx)
+{
+    hook_log *h = ctx;
+    return h->stop_at > 0 && h->calls >= h->stop_at;
+}
+
+static void hk_progress(void *ctx, double f)
+{
+    hook_log *h = ctx;
+    if (!(f >= h->last && f <= 1.0))
+        h->monotone = 0;
+    h->last = f;
+    h->calls++;
+}
+
+static void test_hooks(void)
+{
+    dt_cascade c = dt_cascade_b();
+    c.detuning = 0.1;
+    dt_aero *a = NULL, *b = NULL;
+    dt_blade_loads L, Lf;
+    hook_log log = { 0, 0, 1, 0.0 };
+    dt_hooks h = { hk_interrupt, hk_progress, &log };
+    int okk = dt_aero_new(&c, NULL, &a) == DT_OK && dt_aero_new(&c, NULL, &b) == DT_OK;
+    if (okk) {
+        dt_aero_set_hooks(a, &h);
+        okk = dt_aero_loads(a, 1.3, 0.7, 2, &L) == DT_OK;
+    }
+    ok(okk && log.calls >= 4 && log.monotone,
+       "a cold k reports its set-up: %d nondecreasing fractions in [0, 1] (one per image blade)",
+       log.calls);
+    hook_log stop = { 0, 3, 1, 0.0 };
+    h.ctx = &stop;
+    dt_status st = okk ? (dt_aero_set_hooks(a, &h), dt_aero_loads(a, 1.7, 0.7, 2, &L)) : DT_OK;
+    dt_aero_set_hooks(a, NULL);
+    int same = okk && dt_aero_loads(a, 1.7, 0.7, 2, &L) == DT_OK &&
+               dt_aero_loads(b, 1.7, 0.7, 2, &Lf) == DT_OK;
+    for (int r = 0; same && r < 2; r++)
+        for (int m = 0; m < 2; m++)
+            for (int q = 0; q < 2; q++)
+                if (L.lift[r][m][q] != Lf.lift[r][m][q] || L.moment[r][m][q] != Lf.moment[r][m][q])
+                    same = 0;
+    ok(st == DT_EINTERRUPT && stop.calls == 3 && same,
+       "a stop at the third image blade of a k's set-up returns DT_EINTERRUPT (%s), and the "
+       "next call equals a fresh solver's bit for bit", dt_strerror(st));
+    dt_aero_free(a);
+    dt_aero_free(b);
+}
+
 int main(void)
 {
-    tap_plan(29);   /* fixed: 5 plate, 2 steady, 2 A&G, 2 averages, 1 eps = 0, 5 + 3 convergence,
-                       2 continuity, 7 refusals; a check that drops out fails the plan */
+    tap_plan(31);   /* fixed: 5 plate, 2 steady, 2 A&G, 2 averages, 1 eps = 0, 5 + 3 convergence,
+                       2 continuity, 7 refusals, 2 hooks; a check that drops out fails the plan */
     test_isolated_plate();
     test_steady_limit();
     test_adamczyk_goldstein();
@@ -453,5 +509,6 @@ int main(void)
     test_accuracy_in_k();
     test_continuity();
     test_refusals();
+    test_hooks();
     return done_testing();
 }

@@ -114,7 +114,23 @@ struct dt_aero {
     dt_cascade_derived d;
     dt_aero_resolution res;
     kstate st[MAXPER];
+    dt_hooks hooks;
+    double prog_base, prog_span;   /* the running step's share of the call */
 };
+
+void dt_aero_set_hooks(dt_aero *a, const dt_hooks *h)
+{
+    a->hooks = h ? *h : (dt_hooks){ 0 };
+}
+
+/* One image blade's operators made (done of total in the running step):
+ * report, and return nonzero when the caller asks to stop. */
+static int image_done(const dt_aero *a, int done, int total)
+{
+    if (a->hooks.progress && total > 0)
+        a->hooks.progress(a->hooks.ctx, a->prog_base + a->prog_span * done / total);
+    return a->hooks.interrupt && a->hooks.interrupt(a->hooks.ctx);
+}
 
 /* The inner order is 5: the regular part q and K0 are smooth on the inner
  * grid's pieces (it is split at every kink), so 5 Gauss points a piece put
@@ -548,12 +564,15 @@ static void add_image_a(const kstate *s, const blade_op *bt, const blade_op *bs,
     }
 }
 
-static int build_image_ops(kstate *s, int r, int q)
+/* -1: out of memory, -2: the caller stopped it (image_done). */
+static int build_image_ops(const dt_aero *a, kstate *s, int r, int q, int *done, int total)
 {
     pair_op *p = &s->pr[r][q];
     const blade_op *bt = &s->bl[r], *bs = &s->bl[q];
     int ns = bs->g.n;
-    for (int i = 0; i < p->nnear; i++) {
+    for (int i = 0; i < p->nnear; i++, ++*done) {
+        if (image_done(a, *done, total))
+            return -2;
         image_op *im = &p->near[i];
         if (!bt->stream) {
             if (!(im->Q = kalloc(s, (size_t)bt->ig.n * ns, sizeof *im->Q)))
@@ -760,10 +779,25 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
                 goto fail;
         dt_plate_pressure(a->cas.mach, k, b->g.n, b->g.x, b->fiso[0], b->fiso[1]);
     }
-    for (int r = 0; r < K; r++)
+    /* the progress: the images' operators are the set-up's cost; where
+     * they are not kept, each phase makes them again (the second half) */
+    int images = 0, done = 0, stream = 0;
+    for (int r = 0; r < K; r++) {
+        stream |= s->bl[r].stream;
         for (int q = 0; q < K; q++)
-            if (build_image_ops(s, r, q) || build_tail(a, s, r, q))
+            images += s->pr[r][q].nnear;
+    }
+    a->prog_base = 0.0;
+    a->prog_span = stream ? 0.5 : 1.0;
+    for (int r = 0; r < K; r++)
+        for (int q = 0; q < K; q++) {
+            int rc = build_image_ops(a, s, r, q, &done, images);
+            if (rc == -2)
+                st = DT_EINTERRUPT;
+            if (rc || build_tail(a, s, r, q))
                 goto fail;
+            st = DT_ENOMEM;
+        }
     s->off[0] = 0;
     for (int r = 0; r < K; r++)
         s->off[r + 1] = s->off[r] + s->bl[r].g.n;
@@ -781,7 +815,8 @@ static dt_status kstate_build(dt_aero *a, kstate *s, double k, int K)
         goto fail;
     s->valid = 1;
     return DT_OK;
-fail:   /* st: DT_ERESOLUTION for a fixed limit, DT_ENOMEM for an allocation */
+fail:   /* st: DT_ERESOLUTION for a fixed limit, DT_ENOMEM for an allocation,
+         * DT_EINTERRUPT when the caller stopped it */
     kstate_clear(s);
     return st;
 }
@@ -925,6 +960,10 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
     memset(s->M, 0, sizeof(double complex) * N * N);
     for (int i = 0; i < N; i++)
         s->M[(size_t)i * N + i] = 1.0;
+    int images = 0, done = 0;   /* images whose operators are made here */
+    for (int r = 0; r < K; r++)
+        for (int q = 0; q < K && s->bl[r].stream; q++)
+            images += s->pr[r][q].nnear;
     for (int r = 0; r < K; r++) {
         const blade_op *bt = &s->bl[r];
         int nt = bt->g.n, ni = bt->ig.n;
@@ -969,6 +1008,8 @@ static dt_status assemble_and_solve(dt_aero *a, kstate *s, double phase)
                 const image_op *im = &p->near[i];
                 double complex e = dt_cis(im->m * phase);
                 if (bt->stream) {
+                    if (image_done(a, done++, images))
+                        return DT_EINTERRUPT;
                     add_image_q(s, bt, bs, im, e, Qs);
                     continue;
                 }
@@ -1047,13 +1088,17 @@ static dt_status solve(dt_aero *a, double k, double phase, int per, kstate **out
     if (per == 1 && a->cas.detuning != 0.0)
         return DT_EINVAL;   /* a detuned cascade has no single-blade period */
     kstate *s = &a->st[per - 1];
+    int built = 0;
     if (!s->valid || s->k != k) {
         dt_status st = kstate_build(a, s, k, per);
         if (st != DT_OK)
             return st;
+        built = 1;
     }
     if (!(s->solved && s->last_phase == phase)) {
         s->solved = 0;
+        a->prog_base = built ? 0.5 : 0.0;   /* the progress of a streamed phase */
+        a->prog_span = built ? 0.5 : 1.0;
         dt_status st = assemble_and_solve(a, s, phase);
         if (st != DT_OK)
             return st;

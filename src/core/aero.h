@@ -52,6 +52,14 @@ const dt_cascade *dt_aero_cascade(const dt_aero *a);
  * DT_ESINGULAR (a phase exactly at an acoustic resonance), DT_ENOMEM. */
 dt_status dt_aero_loads(dt_aero *a, double k, double phase, int per, dt_blade_loads *out);
 
+/* Hooks for one long dt_aero_loads (h NULL: none; copied).  At the domain's
+ * corners a k's set-up takes minutes, and so does each phase where the
+ * near images' operators are too large to keep: while they are made the
+ * solver reports the fraction of the call done (progress) and asks whether
+ * to stop (interrupt), after each image blade.  A stop makes dt_aero_loads
+ * return DT_EINTERRUPT; a half-made k is forgotten. */
+void dt_aero_set_hooks(dt_aero *a, const dt_hooks *h);
+
 /* The same with the signature of a generic load provider (ctx is a dt_aero*). */
 dt_status dt_aero_provider(void *ctx, double k, double phase, int per, dt_blade_loads *out);
 

@@ -65,12 +65,9 @@ typedef struct {
                            the CLI's `set threads` defaults to the core count) */
 } dt_flutter_opts;
 
-/* Caller hooks for long computations (any member may be NULL). */
-typedef struct {
-    int (*interrupt)(void *ctx);               /* nonzero: stop now */
-    void (*progress)(void *ctx, double done);  /* fraction of the work done */
-    void *ctx;
-} dt_flutter_hooks;
+/* Caller hooks for long computations (status.h; progress: the fraction of
+ * the search, sweep or locus done). */
+typedef dt_hooks dt_flutter_hooks;
 
 /* One unstable interval of k. */
 typedef struct {

@@ -22,6 +22,15 @@ typedef enum {
 /* A short English description of a status code (static storage, never NULL). */
 const char *dt_strerror(dt_status s);
 
+/* Caller hooks for long computations (any member may be NULL): the core
+ * reports the fraction of the work done and asks whether to stop, and a
+ * stop returns DT_EINTERRUPT. */
+typedef struct {
+    int (*interrupt)(void *ctx);               /* nonzero: stop now */
+    void (*progress)(void *ctx, double done);  /* fraction of the work done */
+    void *ctx;
+} dt_hooks;
+
 /* Refuse an input: write the reason `text` to msg (len bytes, when msg is
  * not NULL and len > 0) and return s — the checks' one way of saying no. */
 dt_status dt_refuse(char *msg, size_t len, dt_status s, const char *text);
