@@ -2,10 +2,12 @@
 # (tmux): near the domain's edge (solidity 5 at M cos(stagger) 0.97) a k
 # takes seconds and each phase a fraction of one, so aero shows the progress
 # line of a long command after a second, Ctrl-C stops it between phases with
-# "aero: interrupted after N of 60 phases", and the session goes on.
+# "aero: interrupted after N of 60 phases", and the session goes on.  At k 6
+# the k's set-up alone takes some ten seconds: the line shows how far into
+# the first phase it is, and Ctrl-C stops it there, within a second.
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tmux.sh"
-plan 5    # fixed: a test that drops out fails the plan
+plan 7    # fixed: a test that drops out fails the plan
 
 T=aero
 start_detune 200 40
@@ -19,6 +21,15 @@ ok $? "a long aero shows its progress on the terminal after a second" "$(screen)
 keys C-c
 wait_for 'aero: interrupted after [0-9]+ of 60 phases' 30
 ok $? "Ctrl-C stops it between phases: 'aero: interrupted after N of 60 phases'" "$(screen)"
+keys 'set blades 4 k 6; aero' Enter
+wait_for 'aero: 0/4 phases, [0-9]+% of the next' 30
+ok $? "inside a k's set-up the line shows the part of the first phase done" "$(screen)"
+keys C-c
+t0=$(date +%s%N)
+wait_for 'aero: interrupted after 0 of 4 phases' 3
+r=$?
+ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+ok $r "Ctrl-C stops the set-up itself, in $ms ms (an image blade's operators; at most 3 s): 'aero: interrupted after 0 of 4 phases'" "$(screen)"
 keys 'set blades 4 k 0.5; set format csv; aero' Enter
 wait_for '^270,' 60
 ok $? "the session goes on: the next aero runs to its end" "$(screen)"

@@ -44,21 +44,29 @@ static int phase_loads(struct dt_session *s, const char *cmd, dt_aero *a, int pe
 {
     dt_progress pc;
     dt_progress_start(&pc, s, cmd, n, "phases");
-    for (int i = 0; i < n; i++) {
+    /* a k's set-up, or a phase at the domain's corners, takes minutes: the
+     * solver shows how far it is and stops at Ctrl-C inside it too */
+    dt_hooks h = dt_progress_item_hooks(&pc);
+    dt_aero_set_hooks(a, &h);
+    int rc = 0;
+    for (int i = 0; i < n && !rc; i++) {
         pc.done = i;
+        pc.part = 0;
         dt_progress_show(&pc, 0);
-        if (dt_interrupted(s)) {
+        dt_status st = dt_interrupted(s) ? DT_EINTERRUPT
+                                         : dt_aero_loads(a, s->p.k, phase[i], per, &L[i]);
+        if (st == DT_EINTERRUPT) {
             dt_progress_end(&pc);
-            return dt_error(s, "%s: interrupted after %d of %d phases", cmd, i, n);
-        }
-        dt_status st = dt_aero_loads(a, s->p.k, phase[i], per, &L[i]);
-        if (st != DT_OK) {
+            rc = dt_error(s, "%s: interrupted after %d of %d phases", cmd, i, n);
+        } else if (st != DT_OK) {
             dt_progress_end(&pc);
-            return dt_solver_error(s, st, s->p.k, phase[i] * 180 / M_PI, per);
+            rc = dt_solver_error(s, st, s->p.k, phase[i] * 180 / M_PI, per);
         }
     }
-    dt_progress_end(&pc);
-    return 0;
+    dt_aero_set_hooks(a, NULL);   /* the session's solver outlives pc */
+    if (!rc)
+        dt_progress_end(&pc);
+    return rc;
 }
 
 static void accuracy_note(struct dt_session *s, int per, double phase)

@@ -43,7 +43,10 @@ void dt_progress_show(dt_progress *pc, double fraction)
     char line[sizeof pc->last];
     /* Ctrl-C stops a command at the prompt; in a batch run it ends detune */
     const char *stop = pc->s->interrupt ? " (Ctrl-C stops)" : "";
-    if (pc->total > 0)
+    if (pc->total > 0 && pc->part > 0)
+        snprintf(line, sizeof line, "%s: %d/%d %s, %d%% of the next%s", pc->what, pc->done,
+                 pc->total, pc->items, (int)(100 * pc->part), stop);
+    else if (pc->total > 0)
         snprintf(line, sizeof line, "%s: %d/%d %s%s", pc->what, pc->done, pc->total,
                  pc->items, stop);
     else   /* rounded down: 100% only when it is done */
@@ -83,5 +86,18 @@ static void hook_progress(void *ctx, double fraction)
 dt_flutter_hooks dt_progress_hooks(dt_progress *pc)
 {
     dt_flutter_hooks h = { hook_interrupt, hook_progress, pc };
+    return h;
+}
+
+static void hook_item_progress(void *ctx, double fraction)
+{
+    dt_progress *pc = ctx;
+    pc->part = fraction;
+    dt_progress_show(pc, 0);
+}
+
+dt_hooks dt_progress_item_hooks(dt_progress *pc)
+{
+    dt_hooks h = { hook_interrupt, hook_item_progress, pc };
     return h;
 }

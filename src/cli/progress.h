@@ -24,6 +24,8 @@ typedef struct {
     int done, total;       /* items completed and planned (total 0: the line
                             * shows the fraction the core reports instead) */
     const char *items;     /* what an item is: "ratios" */
+    double part;           /* total > 0: the fraction of the next item done,
+                            * when the core reports it (dt_progress_item_hooks) */
     double base, span;     /* the running part's share of the whole command
                             * (0, 1 unless set): fraction f shows as
                             * base + span f */
@@ -52,5 +54,10 @@ void dt_progress_end(dt_progress *pc);
 
 /* The core's hooks: interrupt = dt_interrupted, progress = dt_progress_show. */
 dt_flutter_hooks dt_progress_hooks(dt_progress *pc);
+
+/* The same for a count of items (total > 0) whose single items are long: the
+ * core's fraction is that of the item under way, shown beside the count
+ * ("aero: 0/4 phases, 37% of the next"); set pc->part = 0 when one ends. */
+dt_hooks dt_progress_item_hooks(dt_progress *pc);
 
 #endif
