@@ -1,8 +1,11 @@
-/* bench_explore.c — how fast the explorer answers a change (tracker issue 5:
- * each refresh after a change <= 100 ms for Cascade B with 12 blades, tuned
- * and detuned).  It drives the explorer's own result code (src/tui/live.h)
- * through the same set command the explorer uses, without a terminal, and
- * reports for each kind of change the median of several changes of
+/* bench_explore.c — how fast the explorer answers a change.  Targets: each
+ * redraw after a change <= 100 ms (tracker issue 5); after a key press that
+ * changes the geometry (mach, stagger, solidity, detuning), k_f strict and
+ * main settled within 100 ms tuned and 250 ms detuned, Cascade B with 12
+ * blades, the default krange, on this machine's cores (the speed issue).
+ * It drives the explorer's own result code (src/tui/live.h) through the same
+ * set command the explorer uses, without a terminal, and reports for each
+ * kind of change the median of several changes of
  *   redraw: from the change to the cheap results (every mode at k, the
  *           least-stable one) — what the explorer draws at once;
  *   k_f:    from the change to both k_f searches (coupled, SDOF) done.
@@ -87,9 +90,12 @@ int main(void)
     static const char *const ratio[NCHANGE] = { "0.55", "0.6", "0.65", "0.7", "0.75" };
     static const char *const xalpha[NCHANGE] = { "0.05", "0", "-0.05", "-0.1", "0.1" };
     static const char *const kval[NCHANGE] = { "1.01", "1.02", "1.03", "1.04", "1.05" };
-    static const char *const mach[NCHANGE] = { "1.283", "1.285", "1.287", "1.289", "1.291" };
-    static const char *const stagger[NCHANGE] = { "63.5", "63.6", "63.7", "63.8", "63.9" };
-    static const char *const det_tuned[NCHANGE] = { "0.1", "0", "0.1", "0", "0.1" };
+    /* the geometry keys' own steps (src/tui/step.c): mach 0.01, stagger 0.5
+     * degrees, solidity 0.01, detuning 0.01, each press a geometry never seen */
+    static const char *const mach[NCHANGE] = { "1.291", "1.301", "1.311", "1.321", "1.331" };
+    static const char *const stagger[NCHANGE] = { "63.9", "64.4", "64.9", "65.4", "65.9" };
+    static const char *const solidity[NCHANGE] = { "1.507", "1.517", "1.527", "1.537", "1.547" };
+    static const char *const det_tuned[NCHANGE] = { "0.01", "0.02", "0.03", "0.04", "0.05" };
     static const char *const det_detuned[NCHANGE] = { "0.11", "0.12", "0.13", "0.14", "0.15" };
 
     printf("Cascade B, 12 blades, ratio 0.5, xalpha 0.1, k 1; median of %d changes\n", NCHANGE);
@@ -114,7 +120,8 @@ int main(void)
               measure(&s, &L, rotor, "k (current k only)", "k", kval) ||
               measure(&s, &L, rotor, "mach (geometry)", "mach", mach) ||
               measure(&s, &L, rotor, "stagger (geometry)", "stagger", stagger) ||
-              measure(&s, &L, rotor, d ? "detuning +0.01 (geometry)" : "detuning 0 <-> 0.1 (geometry)",
+              measure(&s, &L, rotor, "solidity (geometry)", "solidity", solidity) ||
+              measure(&s, &L, rotor, d ? "detuning +0.01 (geometry)" : "detuning 0.01.. (-> detuned)",
                       "detuning", d ? det_detuned : det_tuned);
         dt_live_free(&L);
         dt_session_free(&s);
