@@ -217,15 +217,14 @@ static inline void j12s(double x, double *j1x, double *j2x2)
         return;
     }
     double j0, j1;
-    j01(x, &j0, &j1);   /* J2 = 2 J1/x - J0: no cancellation past x = 8 */
+    j01(x, &j0, &j1);   /* J2 = 2 J1/x - J0: no cancellation past x = 32 */
     *j1x = j1 / x;
     *j2x2 = (2.0 * *j1x - j0) / (x * x);
 }
 
 void dt_bessel_j01(double x, double *j0, double *j1)
 {
-    ensure_fitted();
-    j01(x, j0, j1);
+    dt_bessel_j01_n(1, &x, j0, j1);
 }
 
 void dt_bessel_j01_n(int n, const double *x, double *j0, double *j1)
@@ -250,8 +249,7 @@ double dt_bessel_j1x(double x)
 
 void dt_bessel_j12s(double x, double *j1x, double *j2x2)
 {
-    ensure_fitted();
-    j12s(x, j1x, j2x2);
+    dt_bessel_j12s_n(1, &x, j1x, j2x2);
 }
 
 void dt_bessel_j12s_n(int n, const double *x, double *j1x, double *j2x2)
