@@ -25,6 +25,18 @@ AC_SUBST([AM_CPPFLAGS], ['-D_DEFAULT_SOURCE -I$(top_srcdir)/src -I$(top_builddir
 
 AC_SEARCH_LIBS([cos], [m])
 
+# The core's complex products and quotients without C's recovery of
+# infinite results (GCC's -fcx-fortran-rules; src/core/Makefile.am says
+# why).  A compiler without the flag (clang) builds the same core, slower.
+AC_MSG_CHECKING([whether $CC accepts -fcx-fortran-rules])
+dt_save_CFLAGS=$CFLAGS
+CFLAGS="$CFLAGS -fcx-fortran-rules -Werror"
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([], [])],
+  [CX_CFLAGS=-fcx-fortran-rules; AC_MSG_RESULT([yes])],
+  [CX_CFLAGS=; AC_MSG_RESULT([no])])
+CFLAGS=$dt_save_CFLAGS
+AC_SUBST([CX_CFLAGS])
+
 # GSL: special functions and quadrature in the core.
 PKG_CHECK_MODULES([GSL], [gsl], [],
   [AC_CHECK_LIB([gsl], [gsl_sf_bessel_J0], [GSL_LIBS="-lgsl -lgslcblas -lm"],

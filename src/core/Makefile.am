@@ -41,5 +41,7 @@ libdetunecore_la_CPPFLAGS = $(AM_CPPFLAGS) $(GSL_CFLAGS) $(LAPACKE_CFLAGS)
 libdetunecore_la_LIBADD = $(LAPACKE_LIBS) $(GSL_LIBS) -lm -lpthread
 # Complex products and quotients without C's recovery of infinite results
 # (Annex G): the core never forms infinities on purpose, and the checks were
-# 5 % of a cold load set (callgrind).  Division still scales against overflow.
-libdetunecore_la_CFLAGS = $(AM_CFLAGS) -fcx-fortran-rules
+# 9 % of a cold load set's instructions (callgrind).  Division still scales
+# against overflow.  CX_CFLAGS is -fcx-fortran-rules where the compiler has
+# it (configure.ac), else empty.
+libdetunecore_la_CFLAGS = $(AM_CFLAGS) $(CX_CFLAGS)
