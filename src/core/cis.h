@@ -13,6 +13,7 @@
 #define DT_CIS_H
 
 #include <complex.h>
+#include <float.h>
 #include <math.h>
 
 /* (Not CMPLX: glibc's complex.h defines it for GCC only, not for clang.) */
@@ -22,10 +23,14 @@ static inline double complex dt_cis(double t)
         return cos(t) + I * sin(t);
     static const double P1 = 1.5707963267341256, P2 = 6.077100506303966e-11,
                         P3 = 2.0222662487959506e-21;
+#if FLT_EVAL_METHOD == 0
     /* round to the nearest integer without a libm call: adding 1.5 * 2^52
      * leaves no fraction bits (the default rounding mode is to nearest) */
     const double shift = 6755399441055744.0;
     double n = (t * M_2_PI + shift) - shift;
+#else   /* wider intermediates (x87) would keep fraction bits */
+    double n = nearbyint(t * M_2_PI);
+#endif
     double r = ((t - n * P1) - n * P2) - n * P3, z = r * r;
     double s = r + r * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 +
                z * (-1.0 / 39916800 + z * (1.0 / 6227020800 + z * (-1.0 / 1307674368000)))))));
