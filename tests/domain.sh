@@ -21,9 +21,9 @@
 # k = 0.05 and minutes at k = 8 (help physics says why).  make check runs
 # k = 0.05 there (tuned at all three corners, detuning 0.1 at M 3); the
 # other runs are counted skips unless DETUNE_DOMAIN_FULL=1 (tuned at k = 8
-# at M 3: 99 s in 57 MB — 45 s and 5 GB before the image operators over
-# 256 MB were made per phase instead of kept; at M 1.02 and k 1, 10 min in
-# 1.6 GB; with detuning, more).
+# at M 3: 23 s in 54 MB — 45 s and 5 GB before the image operators over
+# 256 MB were made per phase instead of kept, 104 s before the faster
+# kernels; at M 1.02 and k 1, 6.5 min in 1.6 GB; with detuning, more).
 . "${TESTS_SRCDIR:-$(dirname "$0")}/tap.sh"
 cd "$SCRATCH" || exit 1
 
