@@ -219,8 +219,10 @@ for sig in TERM SEGV ABRT; do
 done
 
 # ---- keys while k_f is being computed ----
-# 48 detuned blades: 24 super-cell phases, a first search of several seconds.
-start busy "'$DETUNE' -q -e 'set blades 48 detuning 0.1' --explore"
+# 96 detuned blades: 48 super-cell phases, a first search of some seconds
+# (48 blades took only about one once the solver got faster: too close to
+# the time the keys below take to reach the screen).
+start busy "'$DETUNE' -q -e 'set blades 96 detuning 0.1' --explore"
 wait_for 'coupled +computing'
 keys Down Down
 wait_for '^> solidity ' && screen | grep -Eq 'coupled +computing'
