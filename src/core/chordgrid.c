@@ -131,7 +131,8 @@ int dt_grid_interp(const dt_chord_grid *g, double y, double *wt)
         wt[j] = g->bary[j] / d;
         sum += wt[j];
     }
+    double inv = 1.0 / sum;   /* one division, not one a node */
     for (int j = 0; j < g->order; j++)
-        wt[j] /= sum;
+        wt[j] *= inv;
     return p * g->order;
 }
