@@ -17,28 +17,26 @@ void dt_kg_init(dt_kg *g, double mach, double k)
     g->mu = k * mach / B2;
 }
 
+/* The one-point amplitudes are the array ones at n = 1 (one formula each). */
 double dt_kernel_k0_amp(const dt_kg *g, double s)
 {
-    double j0, j1;
-    dt_bessel_j01(g->mu * s, &j0, &j1);
-    return j0;
+    double v;
+    dt_kernel_k0_amps(g, 1, &s, &v);
+    return v;
 }
 
 double dt_kernel_b_amp(const dt_kg *g, double Y, double s)
 {
-    double j0, j1;
-    dt_bessel_j01(g->mu * s, &j0, &j1);
-    return -g->mu * j1 - 0.5 * g->mu * g->mu * Y * j0;
+    double v;
+    dt_kernel_b_amps(g, Y, 1, &s, &v);
+    return v;
 }
 
 double dt_kernel_r_amp(const dt_kg *g, double Y, double s)
 {
-    if (s <= Y)
-        return 0.0;
-    double mu2 = g->mu * g->mu;
-    double a, b;
-    dt_bessel_j12s(g->mu * sqrt((s - Y) * (s + Y)), &a, &b);
-    return mu2 * (a + mu2 * Y * Y * b);
+    double v;
+    dt_kernel_r_amps(g, Y, 1, &s, &v);
+    return v;
 }
 
 void dt_kernel_k0_amps(const dt_kg *g, int n, const double *s, double *out)
