@@ -7,8 +7,8 @@
  * In table format the phases within 1 degree of an acoustic resonance are
  * marked and the discretisation's accuracy is estimated against a refined
  * solution; in CSV format each prints exactly its table.  A k near the
- * domain's edges can take a minute (help physics): both show the progress
- * line of a long command and stop at Ctrl-C between phases. */
+ * domain's edges can take minutes (help physics): both show the progress
+ * line of a long command and stop at Ctrl-C, between phases or inside one. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,36 +37,30 @@ static int mark_resonances(const dt_cascade *c, int per, double k, const double 
 }
 
 /* The loads at n phases (radians) for per blades a period, with a progress
- * line and Ctrl-C between phases.  Returns 0, or the command's status after
- * reporting (an interrupt, or the solver's failure). */
+ * line and Ctrl-C between phases and inside a long one.  Returns 0, or the
+ * command's status after reporting (an interrupt, or the solver's failure). */
 static int phase_loads(struct dt_session *s, const char *cmd, dt_aero *a, int per, int n,
                        const double *phase, dt_blade_loads *L)
 {
     dt_progress pc;
     dt_progress_start(&pc, s, cmd, n, "phases");
-    /* a k's set-up, or a phase at the domain's corners, takes minutes: the
-     * solver shows how far it is and stops at Ctrl-C inside it too */
     dt_hooks h = dt_progress_item_hooks(&pc);
     dt_aero_set_hooks(a, &h);
-    int rc = 0;
-    for (int i = 0; i < n && !rc; i++) {
+    dt_status st = DT_OK;
+    int i;
+    for (i = 0; i < n && st == DT_OK; i++) {
         pc.done = i;
         pc.part = 0;
         dt_progress_show(&pc, 0);
-        dt_status st = dt_interrupted(s) ? DT_EINTERRUPT
-                                         : dt_aero_loads(a, s->p.k, phase[i], per, &L[i]);
-        if (st == DT_EINTERRUPT) {
-            dt_progress_end(&pc);
-            rc = dt_error(s, "%s: interrupted after %d of %d phases", cmd, i, n);
-        } else if (st != DT_OK) {
-            dt_progress_end(&pc);
-            rc = dt_solver_error(s, st, s->p.k, phase[i] * 180 / M_PI, per);
-        }
+        st = dt_interrupted(s) ? DT_EINTERRUPT : dt_aero_loads(a, s->p.k, phase[i], per, &L[i]);
     }
     dt_aero_set_hooks(a, NULL);   /* the session's solver outlives pc */
-    if (!rc)
-        dt_progress_end(&pc);
-    return rc;
+    dt_progress_end(&pc);
+    if (st == DT_EINTERRUPT)
+        return dt_error(s, "%s: interrupted after %d of %d phases", cmd, i - 1, n);
+    if (st != DT_OK)
+        return dt_solver_error(s, st, s->p.k, phase[i - 1] * 180 / M_PI, per);
+    return 0;
 }
 
 static void accuracy_note(struct dt_session *s, int per, double phase)
