@@ -27,7 +27,7 @@ dt_status dt_cascade_check(const dt_cascade *c, char *msg, size_t len)
         return dt_refuse(msg, len, DT_EINVAL, "blades must be an integer >= 2");
     if (c->detuning != 0.0 && c->blades % 2)
         return dt_refuse(msg, len, DT_EINVAL,
-                      "blades must be even when detuning is not 0 (alternate spacing pairs the blades)");
+                         "blades must be even when detuning is not 0 (alternate spacing pairs the blades)");
     double ma = c->mach * cos(c->stagger);
     if (!(ma < 1.0)) {
         snprintf(buf, sizeof buf,

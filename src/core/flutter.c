@@ -75,13 +75,13 @@ dt_status dt_flutter_check(const dt_flutter_problem *p, const dt_flutter_opts *o
         return dt_refuse(msg, len, DT_EINVAL, "per must be 1 (tuned) or 2 (alternate blades)");
     if (p->per == 2 && p->cascade.blades % 2)
         return dt_refuse(msg, len, DT_EINVAL,
-                      "blades must be even for the alternate-blade (detuned) model");
+                         "blades must be even for the alternate-blade (detuned) model");
     if (p->per == 1 && p->cascade.detuning != 0)
         return dt_refuse(msg, len, DT_EINVAL,
-                      "a detuned cascade (detuning != 0) needs the alternate-blade model (per 2)");
+                         "a detuned cascade (detuning != 0) needs the alternate-blade model (per 2)");
     if (p->per == 1 && dt_structure_detuned(&p->structure))
         return dt_refuse(msg, len, DT_EINVAL,
-                      "structurally detuned blade sets need the alternate-blade model (per 2)");
+                         "structurally detuned blade sets need the alternate-blade model (per 2)");
     if (!(isfinite(p->ea) && p->ea >= 0 && p->ea <= 1))
         return dt_refuse(msg, len, DT_EINVAL, "ea (elastic axis) must lie in [0, 1] chords from the LE");
     st = p->per == 1 ? dt_section_check(&p->structure.set[0], msg, len)
@@ -97,12 +97,12 @@ dt_status dt_flutter_check(const dt_flutter_problem *p, const dt_flutter_opts *o
             return dt_refuse(msg, len, DT_EINVAL, "ktol must be > 0 and smaller than the range");
         if (!(isfinite(o->kwidth) && o->kwidth > 0 && o->kwidth < o->khi - o->klo))
             return dt_refuse(msg, len, DT_EINVAL,
-                          "kwidth must be > 0 and smaller than the range");
+                             "kwidth must be > 0 and smaller than the range");
         if (!(isfinite(o->resband) && o->resband >= 0))
             return dt_refuse(msg, len, DT_EINVAL, "resband must be >= 0");
         if (!(isfinite(o->reswidth) && o->reswidth >= 0) || o->resnpts < 0 || o->resnpts > 1000)
             return dt_refuse(msg, len, DT_EINVAL,
-                          "reswidth must be >= 0 and resnpts in 0 .. 1000");
+                             "reswidth must be >= 0 and resnpts in 0 .. 1000");
     }
     if (msg && len)
         msg[0] = '\0';
